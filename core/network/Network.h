@@ -1,0 +1,122 @@
+#pragma once
+// The object model of a spiking nervous system, in the spirit of Hi-NOON (French & Damper 2001):
+// neurons and synapses are objects with stable integer ids ("neuron numbers", "synapse
+// numbers") that never change while the network is edited or evolved. This is also the genome
+// that evolution manipulates. Evaluation happens on a CompiledNetwork built from it.
+//
+// Units: membrane potentials and weights in millivolts, times in milliseconds, delays in whole
+// neuron integration steps (>= 1). The neuron model itself is documented in
+// docs/neuron-model.md and implemented in NeuronModel.h.
+#include <QString>
+#include <optional>
+#include <vector>
+
+namespace arbib {
+
+enum class NeuronKind { Sensory, Inter, Reflex, Motor };
+enum class SensorType { Ir, Light };
+/// Direct: depolarised in proportion to the stimulus (IR: nearness; light: brightness).
+/// Inverse: depolarised in proportion to its absence (fires when nothing is sensed).
+enum class SensorMode { Direct, Inverse };
+enum class MotorRole { LeftForward, LeftReverse, RightForward, RightReverse };
+
+/// Leaky integrate-and-fire parameters of one neuron (see docs/neuron-model.md).
+struct NeuronParams {
+    double restingMv = -70.0;     ///< E_L, the potential the membrane decays to
+    double thresholdMv = -55.0;   ///< V_th, a spike when V >= V_th
+    double resetMv = -70.0;       ///< V_reset, potential after a spike
+    double tauMs = 20.0;          ///< tau_m, membrane time constant
+    double refractoryMs = 10.0;   ///< t_ref, inputs are discarded for round(t_ref/h) steps after a spike
+    double sensorGainMv = 60.0;   ///< sensory neurons only: V_inf - E_L at full stimulus
+    bool operator==(const NeuronParams& o) const {
+        return restingMv == o.restingMv && thresholdMv == o.thresholdMv && resetMv == o.resetMv &&
+               tauMs == o.tauMs && refractoryMs == o.refractoryMs && sensorGainMv == o.sensorGainMv;
+    }
+};
+
+struct Neuron {
+    int id = 0;                       ///< neuron number, > 0, unique in the network
+    NeuronKind kind = NeuronKind::Inter;
+    // Sensory neurons only:
+    SensorType sensor = SensorType::Ir;
+    int sensorPosition = 0;           ///< 0..7 in the robot's read-out order
+    SensorMode mode = SensorMode::Direct;
+    // Motor neurons only:
+    MotorRole motor = MotorRole::LeftForward;
+    NeuronParams params;
+    /// Where the diagram drew it, in diagram units; absent = automatic layout.
+    std::optional<double> diagramX, diagramY;
+    QString label;                    ///< free text shown in the diagram, may be empty
+};
+
+/// A connection. Usually pre -> post neuron. When `postSynapse` is set the synapse is a
+/// synapse-on-synapse (ARBIB's learning connection): it targets another synapse instead of a
+/// neuron and `post` is 0. Evolution does not build those; the format keeps room for them and
+/// the evaluators ignore them.
+struct Synapse {
+    int id = 0;           ///< synapse number, > 0, unique in the network
+    int pre = 0;          ///< presynaptic neuron id
+    int post = 0;         ///< postsynaptic neuron id (0 for synapse-on-synapse)
+    std::optional<int> postSynapse;  ///< target synapse id for synapse-on-synapse connections
+    double weightMv = 0.0;  ///< jump of the postsynaptic potential; sign = excitatory/inhibitory
+    int delaySteps = 1;     ///< whole neuron steps between the presynaptic spike and its effect, >= 1
+};
+
+/// How motor-neuron spikes become wheel commands (see MotorDecoder.h and docs/neuron-model.md).
+struct MotorParams {
+    double tauMs = 100.0;  ///< time constant of each motor neuron's activity trace
+    double gain = 1.0;     ///< command = clamp(gain * (forward trace - reverse trace), -1, 1)
+    bool operator==(const MotorParams& o) const { return tauMs == o.tauMs && gain == o.gain; }
+};
+
+/// A network: an ordered set of neurons and synapses with id counters. Editing keeps it valid:
+/// removing a neuron removes every synapse attached to it.
+class Network {
+public:
+    const std::vector<Neuron>& neurons() const { return neurons_; }
+    const std::vector<Synapse>& synapses() const { return synapses_; }
+
+    /// Adds a neuron. If n.id == 0 a fresh id is assigned; otherwise the id must be unused.
+    /// Returns the id. Throws std::invalid_argument on a duplicate id.
+    int addNeuron(Neuron n);
+    /// Removes neuron `id` and all synapses from, to or onto them. Returns false if absent.
+    bool removeNeuron(int id);
+    /// Adds a synapse (fresh id when s.id == 0). Throws std::invalid_argument when pre/post do
+    /// not exist, the id is taken, or delaySteps < 1.
+    int addSynapse(Synapse s);
+    bool removeSynapse(int id);
+
+    const Neuron* findNeuron(int id) const;
+    Neuron* findNeuron(int id);
+    const Synapse* findSynapse(int id) const;
+    Synapse* findSynapse(int id);
+
+    const MotorParams& motorParams() const { return motor_; }
+    void setMotorParams(const MotorParams& p) { motor_ = p; }
+
+    /// Ids that the next addNeuron/addSynapse with id 0 would use (kept in files and
+    /// checkpoints so that numbering is reproducible).
+    int nextNeuronId() const { return nextNeuronId_; }
+    int nextSynapseId() const { return nextSynapseId_; }
+    void setNextIds(int neuron, int synapse);
+
+    /// Human-readable problems (dangling ids, bad ranges, NaN); empty when valid.
+    std::vector<QString> validate() const;
+
+    bool operator==(const Network& other) const;
+    bool operator!=(const Network& other) const { return !(*this == other); }
+
+private:
+    std::vector<Neuron> neurons_;
+    std::vector<Synapse> synapses_;
+    MotorParams motor_;
+    int nextNeuronId_ = 1;
+    int nextSynapseId_ = 1;
+};
+
+QString toString(NeuronKind k);
+QString toString(SensorType t);
+QString toString(SensorMode m);
+QString toString(MotorRole r);
+
+}  // namespace arbib

@@ -1,0 +1,32 @@
+#pragma once
+// One reading of the Khepera's 16 sensors, in the raw units the real robot reports:
+// ir[i]    proximity 0..1023, high = near (command N);
+// light[i] ambient light ~50 (bright) .. ~500 (dark), low = bright (command O).
+// Index i is the read-out order of the real robot: 0 left 90 deg, 1 left 45, 2 left 10,
+// 3 right 10, 4 right 45, 5 right 90, 6 back right, 7 back left.
+#include <array>
+
+namespace arbib {
+
+constexpr int kSensorCount = 8;
+
+struct SensorFrame {
+    std::array<double, kSensorCount> ir{};
+    std::array<double, kSensorCount> light{};
+};
+
+/// Wheel speeds in metres per second (SI), positive = forward.
+struct WheelSpeeds {
+    double left = 0.0;
+    double right = 0.0;
+};
+
+/// Position and heading of the robot in the world frame: metres from the arena's lower-left
+/// corner, x right, y up; theta in radians counter-clockwise from +x.
+struct Pose {
+    double x = 0.0;
+    double y = 0.0;
+    double theta = 0.0;
+};
+
+}  // namespace arbib

@@ -1,0 +1,92 @@
+#pragma once
+// One robot, one world, one nervous system, stepped together at a fixed control period. This is
+// the loop the CLI, the workbench and evolution all use. Control period T (default 30 ms, what a
+// 38400-baud serial link sustains for an N + O + D exchange) is the program's one control clock;
+// the neuron model substeps it (default 3 substeps of 10 ms).
+//
+// Step k (t_k = k T): read the 16 sensors at the current pose; run the network's substeps with
+// that reading; decode the motor neurons into wheel commands; drive for T. lastRecord() then
+// describes step k: the pose and sensors at t_k, the speeds applied over [t_k, t_k + T) and the
+// contacts at the end of the move.
+#include <cstdint>
+#include <vector>
+
+#include "network/CompiledNetwork.h"
+#include "network/MotorDecoder.h"
+#include "network/Network.h"
+#include "robot/Khepera.h"
+#include "util/Rng.h"
+#include "world/World.h"
+
+namespace arbib {
+
+struct SimulationParams {
+    double controlPeriodS = 0.030;  ///< T, seconds per control step
+    int neuronSubsteps = 3;         ///< neuron integration steps per control step (h = T / n)
+    double maxWheelSpeed = 0.08;    ///< m/s at a motor command of 1 (10 Khepera units, Michel's clip)
+    KheperaParams robot;
+    std::uint64_t seed = 1;         ///< seeds the one generator for all sensor and motor noise
+    double stepMs() const { return controlPeriodS * 1000.0 / neuronSubsteps; }
+};
+
+/// What happened in one control step (see the file comment for timing).
+struct StepRecord {
+    std::int64_t step = 0;
+    double timeS = 0.0;
+    Pose pose;
+    SensorFrame sensors;
+    WheelSpeeds speeds;
+    int collisions = 0;
+};
+
+struct SpikeEvent {
+    double timeMs;
+    int neuronId;
+};
+
+class Simulation {
+public:
+    Simulation(const World& world, const Network& network, const SimulationParams& params = {});
+
+    /// Robot back to the world's start pose, network at rest, generator reseeded, counters 0.
+    void reset();
+    /// One control step.
+    void step();
+
+    /// Replace the network (recompiled at once; the robot keeps its pose, the new network
+    /// starts at rest).
+    void setNetwork(const Network& network);
+    /// Replace the world (the robot keeps its pose, pushed out of any new obstacle).
+    void setWorld(const World& world);
+    void setPose(const Pose& pose);
+
+    const World& world() const { return world_; }
+    const Network& network() const { return network_; }
+    const CompiledNetwork& compiled() const { return compiled_; }
+    const MotorDecoder& motors() const { return decoder_; }
+    const KheperaSim& robot() const { return robot_; }
+    const SimulationParams& params() const { return params_; }
+
+    const StepRecord& lastRecord() const { return last_; }
+    /// Spikes emitted during the last control step (capacity reserved; no allocation per step
+    /// once warmed up).
+    const std::vector<SpikeEvent>& lastSpikes() const { return spikes_; }
+    std::int64_t stepCount() const { return steps_; }
+    double timeS() const { return static_cast<double>(steps_) * params_.controlPeriodS; }
+    std::int64_t totalCollisionSteps() const { return collisionSteps_; }
+
+private:
+    World world_;
+    Network network_;
+    SimulationParams params_;
+    KheperaSim robot_;
+    CompiledNetwork compiled_;
+    MotorDecoder decoder_;
+    Rng rng_;
+    StepRecord last_;
+    std::vector<SpikeEvent> spikes_;
+    std::int64_t steps_ = 0;
+    std::int64_t collisionSteps_ = 0;
+};
+
+}  // namespace arbib

@@ -1,0 +1,18 @@
+#pragma once
+// Atomic file writing: the new content goes to a temporary file in the same directory, which is
+// flushed and renamed over the target only when complete (QSaveFile). A failure leaves any
+// existing file untouched.
+#include <QByteArray>
+#include <QString>
+
+namespace arbib {
+
+/// Writes `data` to `path` atomically. Throws InputError naming the path on any failure
+/// (unwritable directory, full disk, ...).
+void writeFileAtomically(const QString& path, const QByteArray& data);
+
+/// Reads a whole file; throws InputError naming the path when it cannot be opened or is larger
+/// than `maxBytes`.
+QByteArray readWholeFile(const QString& path, qint64 maxBytes = 64ll * 1024 * 1024);
+
+}  // namespace arbib

@@ -1,0 +1,13 @@
+# One Qt Test class per file; each file is its own executable and CTest test, run offscreen.
+# arbib_add_test(NAME SOURCE LIBS...) where LIBS is arbib-core or arbib-widgets.
+function(arbib_add_test name source)
+  qt_add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE Qt6::Test arbib-warnings ${ARGN})
+  target_compile_definitions(${name} PRIVATE ARBIB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  set_target_properties(${name} PROPERTIES AUTOMOC ON)
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 600)
+endfunction()
+
+add_subdirectory(core)
+add_subdirectory(widgets)

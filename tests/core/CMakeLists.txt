@@ -1,0 +1,5 @@
+add_subdirectory(util)
+add_subdirectory(network)
+add_subdirectory(world)
+add_subdirectory(robot)
+add_subdirectory(sim)
