@@ -8,6 +8,7 @@
 // that reading; decode the motor neurons into wheel commands; drive for T. lastRecord() then
 // describes step k: the pose and sensors at t_k, the speeds applied over [t_k, t_k + T) and the
 // contacts at the end of the move.
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -71,6 +72,8 @@ public:
     /// Spikes emitted during the last control step (capacity reserved; no allocation per step
     /// once warmed up).
     const std::vector<SpikeEvent>& lastSpikes() const { return spikes_; }
+    /// Motor-neuron spikes in the last control step, summed over its substeps, by MotorRole.
+    const std::array<int, 4>& lastMotorSpikes() const { return motorSpikes_; }
     std::int64_t stepCount() const { return steps_; }
     double timeS() const { return static_cast<double>(steps_) * params_.controlPeriodS; }
     std::int64_t totalCollisionSteps() const { return collisionSteps_; }
@@ -85,6 +88,7 @@ private:
     Rng rng_;
     StepRecord last_;
     std::vector<SpikeEvent> spikes_;
+    std::array<int, 4> motorSpikes_{};
     std::int64_t steps_ = 0;
     std::int64_t collisionSteps_ = 0;
 };

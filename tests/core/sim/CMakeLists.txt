@@ -1,1 +1,1 @@
-# tests for core/sim
+arbib_add_test(tst_behaviour tst_behaviour.cpp arbib-core)

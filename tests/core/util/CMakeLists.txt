@@ -1,1 +1,2 @@
-# tests for core/util
+arbib_add_test(tst_rng tst_rng.cpp arbib-core)
+arbib_add_test(tst_atomicfile tst_atomicfile.cpp arbib-core)

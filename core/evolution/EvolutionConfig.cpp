@@ -1,0 +1,322 @@
+#include "evolution/EvolutionConfig.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QStringList>
+#include <cmath>
+#include <initializer_list>
+
+#include "util/AtomicFile.h"
+#include "util/InputError.h"
+#include "util/JsonReader.h"
+
+namespace arbib {
+
+namespace {
+
+const QString kFormat = QStringLiteral("arbib-evolution-config");
+constexpr int kVersion = 1;
+constexpr double kMaxSeed = 9007199254740991.0;  // 2^53 - 1: exact in a JSON number
+constexpr double kMaxCoefficient = 1.0e9;
+
+/// Refuses members of `obj` not in `known`, so a misspelt key is an error, not a default.
+void refuseUnknown(const JsonReader& reader, const QJsonObject& obj, const QString& path,
+                   std::initializer_list<const char*> known) {
+    for (auto it = obj.begin(); it != obj.end(); ++it) {
+        bool found = false;
+        for (const char* k : known) found = found || it.key() == QLatin1String(k);
+        if (!found) reader.fail(JsonReader::join(path, it.key()), QStringLiteral("unknown key"));
+    }
+}
+
+QString startPosesName(StartPoses s) {
+    return s == StartPoses::Random ? QStringLiteral("random") : QStringLiteral("world");
+}
+
+}  // namespace
+
+QString toString(GenomeOperator op) {
+    switch (op) {
+        case GenomeOperator::AddNeuron: return QStringLiteral("add_neuron");
+        case GenomeOperator::DeleteNeuron: return QStringLiteral("delete_neuron");
+        case GenomeOperator::AddSynapse: return QStringLiteral("add_synapse");
+        case GenomeOperator::DeleteSynapse: return QStringLiteral("delete_synapse");
+        case GenomeOperator::AddSensorTo: return QStringLiteral("add_sensor_to");
+        case GenomeOperator::AddTurn: return QStringLiteral("add_turn");
+        case GenomeOperator::AddReflex: return QStringLiteral("add_reflex");
+        case GenomeOperator::AddInterneuron: return QStringLiteral("add_interneuron");
+        case GenomeOperator::AddForward: return QStringLiteral("add_forward");
+    }
+    return QString();
+}
+
+bool OperatorParams::operator==(const OperatorParams& o) const {
+    return constraintProbability == o.constraintProbability && weightMinMv == o.weightMinMv &&
+           weightMaxMv == o.weightMaxMv && excitatoryProbability == o.excitatoryProbability &&
+           delayMinSteps == o.delayMinSteps && delayMaxSteps == o.delayMaxSteps &&
+           maxNeurons == o.maxNeurons && maxSynapses == o.maxSynapses && weights == o.weights;
+}
+
+std::array<double, 20> obstacleAvoidanceCoefficients() {
+    std::array<double, 20> k{};
+    for (int i = 0; i < 8; ++i) k[static_cast<std::size_t>(i)] = -0.002;
+    k[16] = 1.0;   // left forward
+    k[17] = -0.3;  // left reverse
+    k[18] = 1.0;   // right forward
+    k[19] = -0.3;  // right reverse
+    return k;
+}
+
+EvaluationParams::EvaluationParams() : k(obstacleAvoidanceCoefficients()) {}
+
+bool EvaluationParams::operator==(const EvaluationParams& o) const {
+    return steps == o.steps && trials == o.trials && startPoses == o.startPoses && k == o.k &&
+           controlPeriodS == o.controlPeriodS && neuronSubsteps == o.neuronSubsteps &&
+           maxWheelSpeed == o.maxWheelSpeed && sensorNoise == o.sensorNoise &&
+           motorNoise == o.motorNoise;
+}
+
+bool EvolutionConfig::operator==(const EvolutionConfig& o) const {
+    return populationSize == o.populationSize && generations == o.generations && runs == o.runs &&
+           seed == o.seed && world == o.world && eliteCount == o.eliteCount &&
+           crossoverProbability == o.crossoverProbability &&
+           mutationProbability == o.mutationProbability && mutationAttempts == o.mutationAttempts &&
+           weightPerturbationProbability == o.weightPerturbationProbability &&
+           weightPerturbationSdMv == o.weightPerturbationSdMv &&
+           initialOperatorsMin == o.initialOperatorsMin &&
+           initialOperatorsMax == o.initialOperatorsMax && operators == o.operators &&
+           evaluation == o.evaluation;
+}
+
+QJsonObject evolutionConfigToJson(const EvolutionConfig& c) {
+    QJsonObject weights;
+    for (int i = 0; i < kGenomeOperatorCount; ++i) {
+        weights.insert(toString(static_cast<GenomeOperator>(i)),
+                       c.operators.weights[static_cast<std::size_t>(i)]);
+    }
+    QJsonObject ops;
+    ops.insert(QStringLiteral("constraint_probability"), c.operators.constraintProbability);
+    ops.insert(QStringLiteral("weight_min_mv"), c.operators.weightMinMv);
+    ops.insert(QStringLiteral("weight_max_mv"), c.operators.weightMaxMv);
+    ops.insert(QStringLiteral("excitatory_probability"), c.operators.excitatoryProbability);
+    ops.insert(QStringLiteral("delay_min_steps"), c.operators.delayMinSteps);
+    ops.insert(QStringLiteral("delay_max_steps"), c.operators.delayMaxSteps);
+    ops.insert(QStringLiteral("max_neurons"), c.operators.maxNeurons);
+    ops.insert(QStringLiteral("max_synapses"), c.operators.maxSynapses);
+    ops.insert(QStringLiteral("weights"), weights);
+
+    QJsonArray k;
+    for (double v : c.evaluation.k) k.append(v);
+    const EvaluationParams& e = c.evaluation;
+    QJsonObject eval;
+    eval.insert(QStringLiteral("steps"), e.steps);
+    eval.insert(QStringLiteral("trials"), e.trials);
+    eval.insert(QStringLiteral("start_poses"), startPosesName(e.startPoses));
+    eval.insert(QStringLiteral("coefficients"), k);
+    eval.insert(QStringLiteral("control_period_s"), e.controlPeriodS);
+    eval.insert(QStringLiteral("neuron_substeps"), e.neuronSubsteps);
+    eval.insert(QStringLiteral("max_wheel_speed_mps"), e.maxWheelSpeed);
+    eval.insert(QStringLiteral("sensor_noise"), e.sensorNoise);
+    eval.insert(QStringLiteral("motor_noise"), e.motorNoise);
+
+    QJsonObject root;
+    root.insert(QStringLiteral("format"), kFormat);
+    root.insert(QStringLiteral("version"), kVersion);
+    root.insert(QStringLiteral("population"), c.populationSize);
+    root.insert(QStringLiteral("generations"), c.generations);
+    root.insert(QStringLiteral("runs"), c.runs);
+    root.insert(QStringLiteral("seed"), static_cast<double>(c.seed));
+    root.insert(QStringLiteral("world"), c.world);
+    root.insert(QStringLiteral("elite_count"), c.eliteCount);
+    root.insert(QStringLiteral("crossover_probability"), c.crossoverProbability);
+    root.insert(QStringLiteral("mutation_probability"), c.mutationProbability);
+    root.insert(QStringLiteral("mutation_attempts"), c.mutationAttempts);
+    root.insert(QStringLiteral("weight_perturbation_probability"), c.weightPerturbationProbability);
+    root.insert(QStringLiteral("weight_perturbation_sd_mv"), c.weightPerturbationSdMv);
+    root.insert(QStringLiteral("initial_operators_min"), c.initialOperatorsMin);
+    root.insert(QStringLiteral("initial_operators_max"), c.initialOperatorsMax);
+    root.insert(QStringLiteral("operators"), ops);
+    root.insert(QStringLiteral("evaluation"), eval);
+    return root;
+}
+
+EvolutionConfig evolutionConfigFromJson(const QJsonObject& root, const QString& source) {
+    JsonReader r(source);
+    const EvolutionConfig d;
+    EvolutionConfig c;
+    refuseUnknown(r, root, QString(),
+                  {"format", "version", "population", "generations", "runs", "seed", "world",
+                   "elite_count", "crossover_probability", "mutation_probability",
+                   "mutation_attempts", "weight_perturbation_probability",
+                   "weight_perturbation_sd_mv", "initial_operators_min", "initial_operators_max",
+                   "operators", "evaluation"});
+    const QString p;
+    c.populationSize = r.integer(root, p, QStringLiteral("population"), 2, 100000, d.populationSize);
+    c.generations = r.integer(root, p, QStringLiteral("generations"), 1, 1000000, d.generations);
+    c.runs = r.integer(root, p, QStringLiteral("runs"), 1, 1000, d.runs);
+    const double seed = r.number(root, p, QStringLiteral("seed"), 0.0, kMaxSeed,
+                                 static_cast<double>(d.seed));
+    if (seed != std::floor(seed)) r.fail(QStringLiteral("seed"), QStringLiteral("expected a whole number"));
+    c.seed = static_cast<std::uint64_t>(seed);
+    c.world = r.string(root, p, QStringLiteral("world"), d.world);
+    if (c.world.isEmpty()) r.fail(QStringLiteral("world"), QStringLiteral("expected a world name or file"));
+    c.eliteCount = r.integer(root, p, QStringLiteral("elite_count"), 0, 100000, d.eliteCount);
+    c.crossoverProbability =
+        r.number(root, p, QStringLiteral("crossover_probability"), 0.0, 1.0, d.crossoverProbability);
+    c.mutationProbability =
+        r.number(root, p, QStringLiteral("mutation_probability"), 0.0, 1.0, d.mutationProbability);
+    c.mutationAttempts =
+        r.integer(root, p, QStringLiteral("mutation_attempts"), 0, 1000, d.mutationAttempts);
+    c.weightPerturbationProbability =
+        r.number(root, p, QStringLiteral("weight_perturbation_probability"), 0.0, 1.0,
+                 d.weightPerturbationProbability);
+    c.weightPerturbationSdMv = r.number(root, p, QStringLiteral("weight_perturbation_sd_mv"), 0.0,
+                                        1000.0, d.weightPerturbationSdMv);
+    c.initialOperatorsMin =
+        r.integer(root, p, QStringLiteral("initial_operators_min"), 0, 10000, d.initialOperatorsMin);
+    c.initialOperatorsMax =
+        r.integer(root, p, QStringLiteral("initial_operators_max"), 0, 10000, d.initialOperatorsMax);
+
+    if (root.contains(QStringLiteral("operators"))) {
+        const QString op = QStringLiteral("operators");
+        const QJsonObject o = r.object(root, p, op);
+        refuseUnknown(r, o, op,
+                      {"constraint_probability", "weight_min_mv", "weight_max_mv",
+                       "excitatory_probability", "delay_min_steps", "delay_max_steps",
+                       "max_neurons", "max_synapses", "weights"});
+        OperatorParams& x = c.operators;
+        x.constraintProbability = r.number(o, op, QStringLiteral("constraint_probability"), 0.0,
+                                           1.0, x.constraintProbability);
+        x.weightMinMv = r.number(o, op, QStringLiteral("weight_min_mv"), 0.0, 1000.0, x.weightMinMv);
+        x.weightMaxMv = r.number(o, op, QStringLiteral("weight_max_mv"), 0.0, 1000.0, x.weightMaxMv);
+        x.excitatoryProbability = r.number(o, op, QStringLiteral("excitatory_probability"), 0.0,
+                                           1.0, x.excitatoryProbability);
+        x.delayMinSteps = r.integer(o, op, QStringLiteral("delay_min_steps"), 1, 1000, x.delayMinSteps);
+        x.delayMaxSteps = r.integer(o, op, QStringLiteral("delay_max_steps"), 1, 1000, x.delayMaxSteps);
+        x.maxNeurons = r.integer(o, op, QStringLiteral("max_neurons"), 4, 100000, x.maxNeurons);
+        x.maxSynapses = r.integer(o, op, QStringLiteral("max_synapses"), 0, 1000000, x.maxSynapses);
+        if (o.contains(QStringLiteral("weights"))) {
+            const QString wp = JsonReader::join(op, QStringLiteral("weights"));
+            const QJsonObject w = r.object(o, op, QStringLiteral("weights"));
+            for (auto it = w.begin(); it != w.end(); ++it) {
+                bool known = false;
+                for (int i = 0; i < kGenomeOperatorCount; ++i) {
+                    known = known || it.key() == toString(static_cast<GenomeOperator>(i));
+                }
+                if (!known) {
+                    r.fail(JsonReader::join(wp, it.key()),
+                           QStringLiteral("unknown constructive function"));
+                }
+            }
+            for (int i = 0; i < kGenomeOperatorCount; ++i) {
+                auto& slot = x.weights[static_cast<std::size_t>(i)];
+                slot = r.number(w, wp, toString(static_cast<GenomeOperator>(i)), 0.0, 1.0e6, slot);
+            }
+        }
+    }
+
+    if (root.contains(QStringLiteral("evaluation"))) {
+        const QString ep = QStringLiteral("evaluation");
+        const QJsonObject o = r.object(root, p, ep);
+        refuseUnknown(r, o, ep,
+                      {"steps", "trials", "start_poses", "coefficients", "control_period_s",
+                       "neuron_substeps", "max_wheel_speed_mps", "sensor_noise", "motor_noise"});
+        EvaluationParams& e = c.evaluation;
+        e.steps = r.integer(o, ep, QStringLiteral("steps"), 1, 100000000, e.steps);
+        e.trials = r.integer(o, ep, QStringLiteral("trials"), 1, 1000, e.trials);
+        const QString sp =
+            r.string(o, ep, QStringLiteral("start_poses"), startPosesName(e.startPoses));
+        if (sp == QLatin1String("random")) {
+            e.startPoses = StartPoses::Random;
+        } else if (sp == QLatin1String("world")) {
+            e.startPoses = StartPoses::WorldDefault;
+        } else {
+            r.fail(JsonReader::join(ep, QStringLiteral("start_poses")),
+                   QStringLiteral("expected \"world\" or \"random\", found \"%1\"").arg(sp));
+        }
+        if (o.contains(QStringLiteral("coefficients"))) {
+            const QString kp = JsonReader::join(ep, QStringLiteral("coefficients"));
+            const QJsonArray k = r.array(o, ep, QStringLiteral("coefficients"), 20);
+            if (k.size() != 20) {
+                r.fail(kp, QStringLiteral("expected 20 numbers k0..k19, found %1").arg(k.size()));
+            }
+            for (int i = 0; i < 20; ++i) {
+                const QJsonValue v = k.at(i);
+                const QString ip = kp + QStringLiteral("[%1]").arg(i);
+                if (!v.isDouble() || !std::isfinite(v.toDouble()) ||
+                    std::abs(v.toDouble()) > kMaxCoefficient) {
+                    r.fail(ip, QStringLiteral("expected a finite number within +-%1").arg(kMaxCoefficient));
+                }
+                e.k[static_cast<std::size_t>(i)] = v.toDouble();
+            }
+        }
+        e.controlPeriodS =
+            r.number(o, ep, QStringLiteral("control_period_s"), 1.0e-4, 10.0, e.controlPeriodS);
+        e.neuronSubsteps = r.integer(o, ep, QStringLiteral("neuron_substeps"), 1, 1000, e.neuronSubsteps);
+        e.maxWheelSpeed =
+            r.number(o, ep, QStringLiteral("max_wheel_speed_mps"), 0.0, 10.0, e.maxWheelSpeed);
+        e.sensorNoise = r.boolean(o, ep, QStringLiteral("sensor_noise"), e.sensorNoise);
+        e.motorNoise = r.boolean(o, ep, QStringLiteral("motor_noise"), e.motorNoise);
+    }
+    checkEvolutionConfig(c, source);
+    return c;
+}
+
+void checkEvolutionConfig(const EvolutionConfig& c, const QString& source) {
+    auto fail = [&source](const QString& what) { throw InputError(source, what); };
+    if (c.populationSize < 2) fail(QStringLiteral("population must be at least 2"));
+    if (c.generations < 1) fail(QStringLiteral("generations must be at least 1"));
+    if (c.runs < 1) fail(QStringLiteral("runs must be at least 1"));
+    if (c.eliteCount < 0 || c.eliteCount >= c.populationSize) {
+        fail(QStringLiteral("elite_count (%1) must be below the population (%2)")
+                 .arg(c.eliteCount)
+                 .arg(c.populationSize));
+    }
+    if (c.seed > static_cast<std::uint64_t>(kMaxSeed)) fail(QStringLiteral("seed must be below 2^53"));
+    if (c.initialOperatorsMin > c.initialOperatorsMax) {
+        fail(QStringLiteral("initial_operators_min must not exceed initial_operators_max"));
+    }
+    if (c.operators.weightMinMv > c.operators.weightMaxMv) {
+        fail(QStringLiteral("operators.weight_min_mv must not exceed operators.weight_max_mv"));
+    }
+    if (c.operators.delayMinSteps > c.operators.delayMaxSteps) {
+        fail(QStringLiteral("operators.delay_min_steps must not exceed operators.delay_max_steps"));
+    }
+    double total = 0.0;
+    for (double w : c.operators.weights) total += w;
+    if (!(total > 0.0)) fail(QStringLiteral("operators.weights: at least one weight must be positive"));
+}
+
+EvolutionConfig parseEvolutionConfig(const QByteArray& data, const QString& source) {
+    JsonReader r(source);
+    const QJsonObject root = r.parseRoot(data, kFormat, kVersion);
+    return evolutionConfigFromJson(root, source);
+}
+
+EvolutionConfig readEvolutionConfigFile(const QString& path) {
+    return parseEvolutionConfig(readWholeFile(path, 4 * 1024 * 1024), path);
+}
+
+QByteArray evolutionConfigBytes(const EvolutionConfig& config) {
+    return toJsonBytes(evolutionConfigToJson(config));
+}
+
+void writeEvolutionConfigFile(const QString& path, const EvolutionConfig& config) {
+    writeFileAtomically(path, evolutionConfigBytes(config));
+}
+
+std::uint64_t configHash(const EvolutionConfig& config) {
+    const QByteArray bytes = QJsonDocument(evolutionConfigToJson(config)).toJson(QJsonDocument::Compact);
+    std::uint64_t h = 0xcbf29ce484222325ull;
+    for (char ch : bytes) {
+        h ^= static_cast<std::uint8_t>(ch);
+        h *= 0x100000001b3ull;
+    }
+    return h;
+}
+
+QString configHashString(const EvolutionConfig& config) {
+    return QStringLiteral("%1").arg(configHash(config), 16, 16, QLatin1Char('0'));
+}
+
+}  // namespace arbib

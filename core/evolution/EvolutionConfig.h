@@ -1,0 +1,131 @@
+#pragma once
+// Every parameter of an evolutionary run (French & Damper 2001, section 2), as one value type
+// with documented defaults, and its versioned JSON file ("format": "arbib-evolution-config",
+// "version": 1). docs/evolution.md explains each choice. Execution settings that do not change
+// the result (thread count, output directory) are deliberately not part of it.
+#include <QByteArray>
+#include <QJsonObject>
+#include <QString>
+#include <array>
+#include <cstdint>
+
+namespace arbib {
+
+/// The nine constructive functions of section 2.1, in the order of OperatorWeights.
+enum class GenomeOperator {
+    AddNeuron,
+    DeleteNeuron,
+    AddSynapse,
+    DeleteSynapse,
+    AddSensorTo,
+    AddTurn,
+    AddReflex,
+    AddInterneuron,
+    AddForward,
+};
+constexpr int kGenomeOperatorCount = 9;
+/// "add_neuron", "add_sensor_to", ... as in the paper and the configuration file.
+QString toString(GenomeOperator op);
+
+/// Parameters of the constructive functions (section 2.1) and of mutation (section 2.2).
+struct OperatorParams {
+    /// Probability that an application of a constructive function obeys the type constraints
+    /// (e.g. a sensory neuron onto a motor or interneuron); otherwise any neuron is a target.
+    double constraintProbability = 0.7;
+    /// New synapses: |weight| uniform in [weightMinMv, weightMaxMv) mV, excitatory with
+    /// probability excitatoryProbability, else inhibitory (negative).
+    double weightMinMv = 8.0;
+    double weightMaxMv = 30.0;
+    double excitatoryProbability = 0.75;
+    /// New synapses: delay uniform in [delayMinSteps, delayMaxSteps] neuron steps.
+    int delayMinSteps = 1;
+    int delayMaxSteps = 3;
+    /// Safety caps on genome size; a constructive function that would exceed them does nothing.
+    int maxNeurons = 40;
+    int maxSynapses = 120;
+    /// Relative probabilities with which mutation and initialisation pick each function,
+    /// indexed by GenomeOperator.
+    std::array<double, kGenomeOperatorCount> weights{1.0, 1.0, 1.0, 1.0, 2.0, 1.0, 1.0, 1.0, 1.0};
+
+    bool operator==(const OperatorParams& o) const;
+};
+
+enum class StartPoses {
+    WorldDefault,  ///< every trial starts at the world's robotStart pose
+    Random,        ///< per generation, one random clear pose per trial from the run's Rng
+};
+
+/// The evaluation of section 2.3.
+struct EvaluationParams {
+    int steps = 1000;          ///< T, control steps per trial (30 ms each: 30 s)
+    int trials = 2;            ///< a_j is the mean of a over the trials
+    StartPoses startPoses = StartPoses::Random;
+    /// k0..k7 on the IR sums R_i, k8..k15 on the light sums L_i, k16..k19 on the motor
+    /// spike counts M_lf, M_lr, M_rf, M_rr. Defaults: obstacleAvoidanceCoefficients().
+    std::array<double, 20> k{};
+    /// Simulation settings for the evaluation (see SimulationParams).
+    double controlPeriodS = 0.030;
+    int neuronSubsteps = 3;
+    double maxWheelSpeed = 0.08;
+    bool sensorNoise = true;
+    bool motorNoise = true;
+
+    EvaluationParams();
+    bool operator==(const EvaluationParams& o) const;
+};
+
+/// Defaults that favour obstacle avoidance: IR sums negative (-0.002 per raw unit, so a
+/// sensor touching a wall, ~1000, costs 2 per step), light 0, forward motor spikes +1,
+/// reverse motor spikes -0.3.
+std::array<double, 20> obstacleAvoidanceCoefficients();
+
+struct EvolutionConfig {
+    int populationSize = 100;  ///< P (paper: 100)
+    int generations = 100;     ///< generations per run, including the initial one (paper: 100)
+    int runs = 10;             ///< independent runs (paper: 10)
+    std::uint64_t seed = 1;    ///< master seed; run r uses Rng::derive(seed, r). At most 2^53.
+    QString world = QStringLiteral("arena");  ///< built-in world name or world file
+
+    int eliteCount = 2;               ///< best individuals copied unchanged (elitism)
+    double crossoverProbability = 0.7;  ///< per pair of SUS-selected parents
+    /// Each child gets mutationAttempts chances, each taken with mutationProbability, to
+    /// undergo one constructive function drawn by OperatorParams::weights.
+    double mutationProbability = 0.5;
+    int mutationAttempts = 2;
+    /// Optional perturbation (off by default): each synapse weight, with this probability,
+    /// gets a normal deviate of sd weightPerturbationSdMv added (clamped to +-weightMaxMv).
+    double weightPerturbationProbability = 0.0;
+    double weightPerturbationSdMv = 3.0;
+    /// Initial individuals: the four motor neurons plus a number of constructive functions
+    /// (uniform in [initialOperatorsMin, initialOperatorsMax]) drawn by the weights, with
+    /// deletions excluded.
+    int initialOperatorsMin = 3;
+    int initialOperatorsMax = 8;
+
+    OperatorParams operators;
+    EvaluationParams evaluation;
+
+    bool operator==(const EvolutionConfig& o) const;
+    bool operator!=(const EvolutionConfig& o) const { return !(*this == o); }
+};
+
+/// The configuration as a JSON object, with "format" and "version" members.
+QJsonObject evolutionConfigToJson(const EvolutionConfig& config);
+/// Strict reading: unknown members are refused, missing members take the defaults, every
+/// number is range-checked. Throws InputError naming `source` and the key.
+EvolutionConfig evolutionConfigFromJson(const QJsonObject& root, const QString& source);
+EvolutionConfig parseEvolutionConfig(const QByteArray& data, const QString& source);
+EvolutionConfig readEvolutionConfigFile(const QString& path);
+void writeEvolutionConfigFile(const QString& path, const EvolutionConfig& config);
+/// The file's bytes (sorted keys, indented, trailing newline).
+QByteArray evolutionConfigBytes(const EvolutionConfig& config);
+
+/// Throws InputError(source, ...) when values are inconsistent (e.g. elites >= population).
+void checkEvolutionConfig(const EvolutionConfig& config, const QString& source);
+
+/// FNV-1a 64 of the compact canonical JSON of the configuration: equal for equal configs.
+std::uint64_t configHash(const EvolutionConfig& config);
+/// The hash as 16 lower-case hex digits.
+QString configHashString(const EvolutionConfig& config);
+
+}  // namespace arbib

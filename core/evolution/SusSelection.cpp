@@ -1,0 +1,54 @@
+#include "evolution/SusSelection.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace arbib {
+
+std::vector<double> SusSelection::shiftedFitness(const std::vector<double>& a) {
+    if (a.empty()) return {};
+    const double shift = std::abs(*std::min_element(a.begin(), a.end()));
+    std::vector<double> f(a.size());
+    for (std::size_t j = 0; j < a.size(); ++j) f[j] = a[j] + shift;
+    return f;
+}
+
+std::vector<int> SusSelection::sample(const std::vector<double>& fitness, int count,
+                                      double offset01) {
+    std::vector<int> chosen;
+    const int n = static_cast<int>(fitness.size());
+    if (n == 0 || count <= 0) return chosen;
+    chosen.reserve(static_cast<std::size_t>(count));
+    double total = 0.0;
+    for (double f : fitness) total += std::max(f, 0.0);
+    const bool uniform = !(total > 0.0) || !std::isfinite(total);
+    if (uniform) total = n;
+    const double step = total / count;
+    offset01 = std::clamp(offset01, 0.0, std::nextafter(1.0, 0.0));
+    int j = 0;
+    double cumulative = uniform ? 1.0 : std::max(fitness[0], 0.0);
+    for (int i = 0; i < count; ++i) {
+        const double pointer = (offset01 + i) * step;
+        while (pointer >= cumulative && j < n - 1) {
+            ++j;
+            cumulative += uniform ? 1.0 : std::max(fitness[static_cast<std::size_t>(j)], 0.0);
+        }
+        chosen.push_back(j);  // j < n always: the walk is clamped against rounding
+    }
+    return chosen;
+}
+
+std::vector<int> SusSelection::select(const std::vector<double>& fitness, int count, Rng& rng) {
+    std::vector<int> pool = sample(fitness, count, rng.uniform01());
+    shuffle(pool, rng);
+    return pool;
+}
+
+void SusSelection::shuffle(std::vector<int>& v, Rng& rng) {
+    for (std::size_t i = v.size(); i > 1; --i) {
+        const std::size_t k = static_cast<std::size_t>(rng.bounded(i));
+        std::swap(v[i - 1], v[k]);
+    }
+}
+
+}  // namespace arbib
