@@ -1,1 +1,15 @@
-# apps
+# The two executables: the CLI `arbib` (headless batch work) and the GUI `arbib-workbench`.
+qt_add_executable(arbib
+  cli/main.cpp
+  cli/Commands.h
+  cli/CliSupport.cpp cli/CliSupport.h
+  cli/RunCommand.cpp
+  cli/ClassifyCommand.cpp
+  cli/EvolveCommand.cpp
+)
+target_link_libraries(arbib PRIVATE arbib-core arbib-warnings)
+target_compile_definitions(arbib PRIVATE ARBIB_VERSION="${PROJECT_VERSION}")
+target_include_directories(arbib PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+set_target_properties(arbib PROPERTIES AUTOMOC ON)
+
+add_subdirectory(workbench)

@@ -8,6 +8,7 @@ packages=(
   qt6-svg-dev libgl-dev
   libeigen3-dev libbox2d-dev libqcustomplot-dev
   xvfb xauth fonts-dejavu-core socat
+  python3-brian
 )
 if [ "$(id -u)" -eq 0 ]; then sudo=(); else sudo=(sudo); fi
 if ! dpkg-query -W -f='${Status}\n' "${packages[@]}" 2>/dev/null | grep -qv 'install ok installed' \

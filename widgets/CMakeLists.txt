@@ -5,4 +5,11 @@ target_link_libraries(arbib-widgets PUBLIC arbib-core Qt6::Widgets Qt6::PrintSup
                       QCustomPlotQt6::QCustomPlotQt6 PRIVATE arbib-warnings)
 target_compile_definitions(arbib-widgets PUBLIC QCUSTOMPLOT_USE_LIBRARY)
 set_target_properties(arbib-widgets PROPERTIES AUTOMOC ON)
-target_sources(arbib-widgets PRIVATE)
+target_sources(arbib-widgets PRIVATE
+  arena/ArenaSnapshot.h
+  arena/ArenaView.cpp arena/ArenaView.h
+  common/ValueBar.cpp common/ValueBar.h
+  mainwindow/MainWindow.cpp mainwindow/MainWindow.h
+  robot/RobotPanel.cpp robot/RobotPanel.h
+  sim/SimulationRunner.cpp sim/SimulationRunner.h
+)

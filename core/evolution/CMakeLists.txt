@@ -1,1 +1,11 @@
-target_sources(arbib-core PRIVATE)
+target_sources(arbib-core PRIVATE
+  EvolutionConfig.cpp EvolutionConfig.h
+  EvolutionJob.cpp EvolutionJob.h
+  EvolutionRun.cpp EvolutionRun.h
+  Fitness.cpp Fitness.h
+  GenomeOperators.cpp GenomeOperators.h
+  SusSelection.cpp SusSelection.h
+)
+# The version written into checkpoints and statistics files, for these sources only.
+set_source_files_properties(EvolutionRun.cpp TARGET_DIRECTORY arbib-core PROPERTIES
+  COMPILE_DEFINITIONS "ARBIB_EVOLUTION_VERSION=\"${PROJECT_VERSION}\"")

@@ -25,7 +25,8 @@ void refuseUnknown(const JsonReader& reader, const QJsonObject& obj, const QStri
     for (auto it = obj.begin(); it != obj.end(); ++it) {
         bool found = false;
         for (const char* k : known) found = found || it.key() == QLatin1String(k);
-        if (!found) reader.fail(JsonReader::join(path, it.key()), QStringLiteral("unknown key"));
+        if (!found)
+            reader.fail(JsonReader::join(path, it.key()), QStringLiteral("unknown key"));
     }
 }
 
@@ -37,15 +38,24 @@ QString startPosesName(StartPoses s) {
 
 QString toString(GenomeOperator op) {
     switch (op) {
-        case GenomeOperator::AddNeuron: return QStringLiteral("add_neuron");
-        case GenomeOperator::DeleteNeuron: return QStringLiteral("delete_neuron");
-        case GenomeOperator::AddSynapse: return QStringLiteral("add_synapse");
-        case GenomeOperator::DeleteSynapse: return QStringLiteral("delete_synapse");
-        case GenomeOperator::AddSensorTo: return QStringLiteral("add_sensor_to");
-        case GenomeOperator::AddTurn: return QStringLiteral("add_turn");
-        case GenomeOperator::AddReflex: return QStringLiteral("add_reflex");
-        case GenomeOperator::AddInterneuron: return QStringLiteral("add_interneuron");
-        case GenomeOperator::AddForward: return QStringLiteral("add_forward");
+        case GenomeOperator::AddNeuron:
+            return QStringLiteral("add_neuron");
+        case GenomeOperator::DeleteNeuron:
+            return QStringLiteral("delete_neuron");
+        case GenomeOperator::AddSynapse:
+            return QStringLiteral("add_synapse");
+        case GenomeOperator::DeleteSynapse:
+            return QStringLiteral("delete_synapse");
+        case GenomeOperator::AddSensorTo:
+            return QStringLiteral("add_sensor_to");
+        case GenomeOperator::AddTurn:
+            return QStringLiteral("add_turn");
+        case GenomeOperator::AddReflex:
+            return QStringLiteral("add_reflex");
+        case GenomeOperator::AddInterneuron:
+            return QStringLiteral("add_interneuron");
+        case GenomeOperator::AddForward:
+            return QStringLiteral("add_forward");
     }
     return QString();
 }
@@ -144,25 +154,28 @@ EvolutionConfig evolutionConfigFromJson(const QJsonObject& root, const QString& 
     JsonReader r(source);
     const EvolutionConfig d;
     EvolutionConfig c;
-    refuseUnknown(r, root, QString(),
-                  {"format", "version", "population", "generations", "runs", "seed", "world",
-                   "elite_count", "crossover_probability", "mutation_probability",
-                   "mutation_attempts", "weight_perturbation_probability",
-                   "weight_perturbation_sd_mv", "initial_operators_min", "initial_operators_max",
-                   "operators", "evaluation"});
+    refuseUnknown(
+        r, root, QString(),
+        {"format", "version", "population", "generations", "runs", "seed", "world", "elite_count",
+         "crossover_probability", "mutation_probability", "mutation_attempts",
+         "weight_perturbation_probability", "weight_perturbation_sd_mv", "initial_operators_min",
+         "initial_operators_max", "operators", "evaluation"});
     const QString p;
-    c.populationSize = r.integer(root, p, QStringLiteral("population"), 2, 100000, d.populationSize);
+    c.populationSize =
+        r.integer(root, p, QStringLiteral("population"), 2, 100000, d.populationSize);
     c.generations = r.integer(root, p, QStringLiteral("generations"), 1, 1000000, d.generations);
     c.runs = r.integer(root, p, QStringLiteral("runs"), 1, 1000, d.runs);
-    const double seed = r.number(root, p, QStringLiteral("seed"), 0.0, kMaxSeed,
-                                 static_cast<double>(d.seed));
-    if (seed != std::floor(seed)) r.fail(QStringLiteral("seed"), QStringLiteral("expected a whole number"));
+    const double seed =
+        r.number(root, p, QStringLiteral("seed"), 0.0, kMaxSeed, static_cast<double>(d.seed));
+    if (seed != std::floor(seed))
+        r.fail(QStringLiteral("seed"), QStringLiteral("expected a whole number"));
     c.seed = static_cast<std::uint64_t>(seed);
     c.world = r.string(root, p, QStringLiteral("world"), d.world);
-    if (c.world.isEmpty()) r.fail(QStringLiteral("world"), QStringLiteral("expected a world name or file"));
+    if (c.world.isEmpty())
+        r.fail(QStringLiteral("world"), QStringLiteral("expected a world name or file"));
     c.eliteCount = r.integer(root, p, QStringLiteral("elite_count"), 0, 100000, d.eliteCount);
-    c.crossoverProbability =
-        r.number(root, p, QStringLiteral("crossover_probability"), 0.0, 1.0, d.crossoverProbability);
+    c.crossoverProbability = r.number(root, p, QStringLiteral("crossover_probability"), 0.0, 1.0,
+                                      d.crossoverProbability);
     c.mutationProbability =
         r.number(root, p, QStringLiteral("mutation_probability"), 0.0, 1.0, d.mutationProbability);
     c.mutationAttempts =
@@ -172,27 +185,31 @@ EvolutionConfig evolutionConfigFromJson(const QJsonObject& root, const QString& 
                  d.weightPerturbationProbability);
     c.weightPerturbationSdMv = r.number(root, p, QStringLiteral("weight_perturbation_sd_mv"), 0.0,
                                         1000.0, d.weightPerturbationSdMv);
-    c.initialOperatorsMin =
-        r.integer(root, p, QStringLiteral("initial_operators_min"), 0, 10000, d.initialOperatorsMin);
-    c.initialOperatorsMax =
-        r.integer(root, p, QStringLiteral("initial_operators_max"), 0, 10000, d.initialOperatorsMax);
+    c.initialOperatorsMin = r.integer(root, p, QStringLiteral("initial_operators_min"), 0, 10000,
+                                      d.initialOperatorsMin);
+    c.initialOperatorsMax = r.integer(root, p, QStringLiteral("initial_operators_max"), 0, 10000,
+                                      d.initialOperatorsMax);
 
     if (root.contains(QStringLiteral("operators"))) {
         const QString op = QStringLiteral("operators");
         const QJsonObject o = r.object(root, p, op);
-        refuseUnknown(r, o, op,
-                      {"constraint_probability", "weight_min_mv", "weight_max_mv",
-                       "excitatory_probability", "delay_min_steps", "delay_max_steps",
-                       "max_neurons", "max_synapses", "weights"});
+        refuseUnknown(
+            r, o, op,
+            {"constraint_probability", "weight_min_mv", "weight_max_mv", "excitatory_probability",
+             "delay_min_steps", "delay_max_steps", "max_neurons", "max_synapses", "weights"});
         OperatorParams& x = c.operators;
         x.constraintProbability = r.number(o, op, QStringLiteral("constraint_probability"), 0.0,
                                            1.0, x.constraintProbability);
-        x.weightMinMv = r.number(o, op, QStringLiteral("weight_min_mv"), 0.0, 1000.0, x.weightMinMv);
-        x.weightMaxMv = r.number(o, op, QStringLiteral("weight_max_mv"), 0.0, 1000.0, x.weightMaxMv);
+        x.weightMinMv =
+            r.number(o, op, QStringLiteral("weight_min_mv"), 0.0, 1000.0, x.weightMinMv);
+        x.weightMaxMv =
+            r.number(o, op, QStringLiteral("weight_max_mv"), 0.0, 1000.0, x.weightMaxMv);
         x.excitatoryProbability = r.number(o, op, QStringLiteral("excitatory_probability"), 0.0,
                                            1.0, x.excitatoryProbability);
-        x.delayMinSteps = r.integer(o, op, QStringLiteral("delay_min_steps"), 1, 1000, x.delayMinSteps);
-        x.delayMaxSteps = r.integer(o, op, QStringLiteral("delay_max_steps"), 1, 1000, x.delayMaxSteps);
+        x.delayMinSteps =
+            r.integer(o, op, QStringLiteral("delay_min_steps"), 1, 1000, x.delayMinSteps);
+        x.delayMaxSteps =
+            r.integer(o, op, QStringLiteral("delay_max_steps"), 1, 1000, x.delayMaxSteps);
         x.maxNeurons = r.integer(o, op, QStringLiteral("max_neurons"), 4, 100000, x.maxNeurons);
         x.maxSynapses = r.integer(o, op, QStringLiteral("max_synapses"), 0, 1000000, x.maxSynapses);
         if (o.contains(QStringLiteral("weights"))) {
@@ -245,14 +262,16 @@ EvolutionConfig evolutionConfigFromJson(const QJsonObject& root, const QString& 
                 const QString ip = kp + QStringLiteral("[%1]").arg(i);
                 if (!v.isDouble() || !std::isfinite(v.toDouble()) ||
                     std::abs(v.toDouble()) > kMaxCoefficient) {
-                    r.fail(ip, QStringLiteral("expected a finite number within +-%1").arg(kMaxCoefficient));
+                    r.fail(ip, QStringLiteral("expected a finite number within +-%1")
+                                   .arg(kMaxCoefficient));
                 }
                 e.k[static_cast<std::size_t>(i)] = v.toDouble();
             }
         }
         e.controlPeriodS =
             r.number(o, ep, QStringLiteral("control_period_s"), 1.0e-4, 10.0, e.controlPeriodS);
-        e.neuronSubsteps = r.integer(o, ep, QStringLiteral("neuron_substeps"), 1, 1000, e.neuronSubsteps);
+        e.neuronSubsteps =
+            r.integer(o, ep, QStringLiteral("neuron_substeps"), 1, 1000, e.neuronSubsteps);
         e.maxWheelSpeed =
             r.number(o, ep, QStringLiteral("max_wheel_speed_mps"), 0.0, 10.0, e.maxWheelSpeed);
         e.sensorNoise = r.boolean(o, ep, QStringLiteral("sensor_noise"), e.sensorNoise);
@@ -264,15 +283,19 @@ EvolutionConfig evolutionConfigFromJson(const QJsonObject& root, const QString& 
 
 void checkEvolutionConfig(const EvolutionConfig& c, const QString& source) {
     auto fail = [&source](const QString& what) { throw InputError(source, what); };
-    if (c.populationSize < 2) fail(QStringLiteral("population must be at least 2"));
-    if (c.generations < 1) fail(QStringLiteral("generations must be at least 1"));
-    if (c.runs < 1) fail(QStringLiteral("runs must be at least 1"));
+    if (c.populationSize < 2)
+        fail(QStringLiteral("population must be at least 2"));
+    if (c.generations < 1)
+        fail(QStringLiteral("generations must be at least 1"));
+    if (c.runs < 1)
+        fail(QStringLiteral("runs must be at least 1"));
     if (c.eliteCount < 0 || c.eliteCount >= c.populationSize) {
         fail(QStringLiteral("elite_count (%1) must be below the population (%2)")
                  .arg(c.eliteCount)
                  .arg(c.populationSize));
     }
-    if (c.seed > static_cast<std::uint64_t>(kMaxSeed)) fail(QStringLiteral("seed must be below 2^53"));
+    if (c.seed > static_cast<std::uint64_t>(kMaxSeed))
+        fail(QStringLiteral("seed must be below 2^53"));
     if (c.initialOperatorsMin > c.initialOperatorsMax) {
         fail(QStringLiteral("initial_operators_min must not exceed initial_operators_max"));
     }
@@ -284,7 +307,8 @@ void checkEvolutionConfig(const EvolutionConfig& c, const QString& source) {
     }
     double total = 0.0;
     for (double w : c.operators.weights) total += w;
-    if (!(total > 0.0)) fail(QStringLiteral("operators.weights: at least one weight must be positive"));
+    if (!(total > 0.0))
+        fail(QStringLiteral("operators.weights: at least one weight must be positive"));
 }
 
 EvolutionConfig parseEvolutionConfig(const QByteArray& data, const QString& source) {
@@ -306,7 +330,8 @@ void writeEvolutionConfigFile(const QString& path, const EvolutionConfig& config
 }
 
 std::uint64_t configHash(const EvolutionConfig& config) {
-    const QByteArray bytes = QJsonDocument(evolutionConfigToJson(config)).toJson(QJsonDocument::Compact);
+    const QByteArray bytes =
+        QJsonDocument(evolutionConfigToJson(config)).toJson(QJsonDocument::Compact);
     std::uint64_t h = 0xcbf29ce484222325ull;
     for (char ch : bytes) {
         h ^= static_cast<std::uint8_t>(ch);

@@ -45,7 +45,7 @@ struct OperatorParams {
     int maxSynapses = 120;
     /// Relative probabilities with which mutation and initialisation pick each function,
     /// indexed by GenomeOperator.
-    std::array<double, kGenomeOperatorCount> weights{1.0, 1.0, 1.0, 1.0, 2.0, 1.0, 1.0, 1.0, 1.0};
+    std::array<double, kGenomeOperatorCount> weights{0.5, 4.0, 1.0, 2.0, 2.0, 1.0, 1.0, 1.0, 1.0};
 
     bool operator==(const OperatorParams& o) const;
 };
@@ -57,8 +57,8 @@ enum class StartPoses {
 
 /// The evaluation of section 2.3.
 struct EvaluationParams {
-    int steps = 1000;          ///< T, control steps per trial (30 ms each: 30 s)
-    int trials = 2;            ///< a_j is the mean of a over the trials
+    int steps = 1000;  ///< T, control steps per trial (30 ms each: 30 s)
+    int trials = 2;    ///< a_j is the mean of a over the trials
     StartPoses startPoses = StartPoses::Random;
     /// k0..k7 on the IR sums R_i, k8..k15 on the light sums L_i, k16..k19 on the motor
     /// spike counts M_lf, M_lr, M_rf, M_rr. Defaults: obstacleAvoidanceCoefficients().
@@ -86,7 +86,7 @@ struct EvolutionConfig {
     std::uint64_t seed = 1;    ///< master seed; run r uses Rng::derive(seed, r). At most 2^53.
     QString world = QStringLiteral("arena");  ///< built-in world name or world file
 
-    int eliteCount = 2;               ///< best individuals copied unchanged (elitism)
+    int eliteCount = 2;                 ///< best individuals copied unchanged (elitism)
     double crossoverProbability = 0.7;  ///< per pair of SUS-selected parents
     /// Each child gets mutationAttempts chances, each taken with mutationProbability, to
     /// undergo one constructive function drawn by OperatorParams::weights.

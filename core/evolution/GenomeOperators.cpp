@@ -22,7 +22,8 @@ std::vector<int> neuronIds(const Network& net, Pred keep) {
     std::vector<int> ids;
     ids.reserve(net.neurons().size());
     for (const Neuron& n : net.neurons()) {
-        if (keep(n)) ids.push_back(n.id);
+        if (keep(n))
+            ids.push_back(n.id);
     }
     return ids;
 }
@@ -92,7 +93,8 @@ int GenomeOperators::addWithTargets(Network& net, Neuron n, const int* targets, 
 }
 
 bool GenomeOperators::addNeuron(Network& net, Rng& rng) const {
-    if (!roomFor(net, 1, 0)) return false;
+    if (!roomFor(net, 1, 0))
+        return false;
     Neuron n = rng.bernoulli(0.5) ? randomSensoryNeuron(rng) : interneuron();
     addWithTargets(net, std::move(n), nullptr, 0, rng);
     return true;
@@ -100,21 +102,25 @@ bool GenomeOperators::addNeuron(Network& net, Rng& rng) const {
 
 bool GenomeOperators::deleteNeuron(Network& net, Rng& rng) const {
     const auto ids = neuronIds(net, [](const Neuron& n) { return n.kind != NeuronKind::Motor; });
-    if (ids.empty()) return false;
+    if (ids.empty())
+        return false;
     return net.removeNeuron(pick(ids, rng));
 }
 
 bool GenomeOperators::addSynapse(Network& net, Rng& rng) const {
-    if (!roomFor(net, 0, 1)) return false;
+    if (!roomFor(net, 0, 1))
+        return false;
     const bool c = constrained(rng);
     const auto pres =
         neuronIds(net, [c](const Neuron& n) { return !c || n.kind != NeuronKind::Motor; });
-    if (pres.empty()) return false;
+    if (pres.empty())
+        return false;
     const int pre = pick(pres, rng);
     const auto posts = neuronIds(net, [c, pre](const Neuron& n) {
         return n.id != pre && (!c || isTargetOfConstrainedSynapse(n));
     });
-    if (posts.empty()) return false;
+    if (posts.empty())
+        return false;
     Synapse s;
     s.pre = pre;
     s.post = pick(posts, rng);
@@ -125,23 +131,26 @@ bool GenomeOperators::addSynapse(Network& net, Rng& rng) const {
 }
 
 bool GenomeOperators::deleteSynapse(Network& net, Rng& rng) const {
-    if (net.synapses().empty()) return false;
+    if (net.synapses().empty())
+        return false;
     const std::size_t i = static_cast<std::size_t>(rng.bounded(net.synapses().size()));
     return net.removeSynapse(net.synapses()[i].id);
 }
 
 bool GenomeOperators::addSensorTo(Network& net, Rng& rng) const {
-    if (!roomFor(net, 1, 1)) return false;
+    if (!roomFor(net, 1, 1))
+        return false;
     const bool c = constrained(rng);
-    const auto targets = neuronIds(
-        net, [c](const Neuron& n) { return !c || isTargetOfConstrainedSynapse(n); });
+    const auto targets =
+        neuronIds(net, [c](const Neuron& n) { return !c || isTargetOfConstrainedSynapse(n); });
     const int target = pick(targets, rng);  // never empty: the motor neurons qualify
     addWithTargets(net, randomSensoryNeuron(rng), &target, 1, rng);
     return true;
 }
 
 bool GenomeOperators::addTurn(Network& net, Rng& rng) const {
-    if (!roomFor(net, 1, 2)) return false;
+    if (!roomFor(net, 1, 2))
+        return false;
     std::array<int, 2> targets{};
     if (constrained(rng)) {
         const bool right = rng.bernoulli(0.5);
@@ -158,28 +167,32 @@ bool GenomeOperators::addTurn(Network& net, Rng& rng) const {
 }
 
 bool GenomeOperators::addReflex(Network& net, Rng& rng) const {
-    if (!roomFor(net, 1, 1)) return false;
+    if (!roomFor(net, 1, 1))
+        return false;
     const bool c = constrained(rng);
     const auto targets =
         neuronIds(net, [c](const Neuron& n) { return !c || n.kind == NeuronKind::Reflex; });
-    if (targets.empty()) return false;
+    if (targets.empty())
+        return false;
     const int target = pick(targets, rng);
     addWithTargets(net, interneuron(), &target, 1, rng);
     return true;
 }
 
 bool GenomeOperators::addInterneuron(Network& net, Rng& rng) const {
-    if (!roomFor(net, 1, 1)) return false;
+    if (!roomFor(net, 1, 1))
+        return false;
     const bool c = constrained(rng);
-    const auto targets = neuronIds(
-        net, [c](const Neuron& n) { return !c || isTargetOfConstrainedSynapse(n); });
+    const auto targets =
+        neuronIds(net, [c](const Neuron& n) { return !c || isTargetOfConstrainedSynapse(n); });
     const int target = pick(targets, rng);
     addWithTargets(net, interneuron(), &target, 1, rng);
     return true;
 }
 
 bool GenomeOperators::addForward(Network& net, Rng& rng) const {
-    if (!roomFor(net, 1, 2)) return false;
+    if (!roomFor(net, 1, 2))
+        return false;
     std::array<int, 2> targets{motorNeuronId(MotorRole::LeftForward),
                                motorNeuronId(MotorRole::RightForward)};
     if (!constrained(rng)) {
@@ -192,15 +205,24 @@ bool GenomeOperators::addForward(Network& net, Rng& rng) const {
 
 bool GenomeOperators::apply(GenomeOperator op, Network& net, Rng& rng) const {
     switch (op) {
-        case GenomeOperator::AddNeuron: return addNeuron(net, rng);
-        case GenomeOperator::DeleteNeuron: return deleteNeuron(net, rng);
-        case GenomeOperator::AddSynapse: return addSynapse(net, rng);
-        case GenomeOperator::DeleteSynapse: return deleteSynapse(net, rng);
-        case GenomeOperator::AddSensorTo: return addSensorTo(net, rng);
-        case GenomeOperator::AddTurn: return addTurn(net, rng);
-        case GenomeOperator::AddReflex: return addReflex(net, rng);
-        case GenomeOperator::AddInterneuron: return addInterneuron(net, rng);
-        case GenomeOperator::AddForward: return addForward(net, rng);
+        case GenomeOperator::AddNeuron:
+            return addNeuron(net, rng);
+        case GenomeOperator::DeleteNeuron:
+            return deleteNeuron(net, rng);
+        case GenomeOperator::AddSynapse:
+            return addSynapse(net, rng);
+        case GenomeOperator::DeleteSynapse:
+            return deleteSynapse(net, rng);
+        case GenomeOperator::AddSensorTo:
+            return addSensorTo(net, rng);
+        case GenomeOperator::AddTurn:
+            return addTurn(net, rng);
+        case GenomeOperator::AddReflex:
+            return addReflex(net, rng);
+        case GenomeOperator::AddInterneuron:
+            return addInterneuron(net, rng);
+        case GenomeOperator::AddForward:
+            return addForward(net, rng);
     }
     return false;
 }
@@ -213,15 +235,18 @@ GenomeOperator GenomeOperators::applyRandom(Network& net, Rng& rng, bool constru
     };
     double total = 0.0;
     for (int i = 0; i < kGenomeOperatorCount; ++i) {
-        if (usable(i)) total += p_.weights[static_cast<std::size_t>(i)];
+        if (usable(i))
+            total += p_.weights[static_cast<std::size_t>(i)];
     }
     double x = rng.uniform01() * total;
     int chosen = -1;
     for (int i = 0; i < kGenomeOperatorCount; ++i) {
         const double w = usable(i) ? p_.weights[static_cast<std::size_t>(i)] : 0.0;
-        if (w <= 0.0) continue;
+        if (w <= 0.0)
+            continue;
         chosen = i;  // the last positive weight absorbs rounding at the top end
-        if (x < w) break;
+        if (x < w)
+            break;
         x -= w;
     }
     const auto op = chosen < 0 ? GenomeOperator::AddSensorTo : static_cast<GenomeOperator>(chosen);
@@ -230,17 +255,15 @@ GenomeOperator GenomeOperators::applyRandom(Network& net, Rng& rng, bool constru
 }
 
 int GenomeOperators::perturbWeights(Network& net, Rng& rng, double probability, double sdMv) const {
-    if (probability <= 0.0) return 0;
+    if (probability <= 0.0)
+        return 0;
     int changed = 0;
-    std::vector<std::pair<int, double>> updates;
-    for (const Synapse& s : net.synapses()) {
-        if (!rng.bernoulli(probability)) continue;
-        const double w = std::clamp(s.weightMv + rng.normal(0.0, sdMv), -p_.weightMaxMv,
-                                    p_.weightMaxMv);
-        updates.emplace_back(s.id, w);
-    }
-    for (const auto& [id, w] : updates) {
-        net.findSynapse(id)->weightMv = w;
+    for (std::size_t i = 0; i < net.synapses().size(); ++i) {
+        if (!rng.bernoulli(probability))
+            continue;
+        Synapse* s = net.findSynapse(net.synapses()[i].id);
+        s->weightMv =
+            std::clamp(s->weightMv + rng.normal(0.0, sdMv), -p_.weightMaxMv, p_.weightMaxMv);
         ++changed;
     }
     return changed;
@@ -263,25 +286,31 @@ Network splice(const Network& low, const Network& high, int point) {
     Network child;
     child.setMotorParams(low.motorParams());
     for (const Neuron& n : low.neurons()) {
-        if (n.id <= point) child.addNeuron(n);
+        if (n.id <= point)
+            child.addNeuron(n);
     }
     for (const Neuron& n : high.neurons()) {
-        if (n.id > point) child.addNeuron(n);
+        if (n.id > point)
+            child.addNeuron(n);
     }
     const int nextNeuron = std::max(low.nextNeuronId(), high.nextNeuronId());
     const int nextSynapse = std::max(low.nextSynapseId(), high.nextSynapseId());
     child.setNextIds(nextNeuron, nextSynapse);
     auto take = [&child](const Synapse& s) {
-        if (s.postSynapse || child.findNeuron(s.post) == nullptr) return;  // pruned
+        if (s.postSynapse || child.findNeuron(s.post) == nullptr)
+            return;  // pruned
         Synapse copy = s;
-        if (child.findSynapse(copy.id) != nullptr) copy.id = 0;  // renumbered from the counter
+        if (child.findSynapse(copy.id) != nullptr)
+            copy.id = 0;  // renumbered from the counter
         child.addSynapse(copy);
     };
     for (const Synapse& s : low.synapses()) {
-        if (s.pre <= point) take(s);
+        if (s.pre <= point)
+            take(s);
     }
     for (const Synapse& s : high.synapses()) {
-        if (s.pre > point) take(s);
+        if (s.pre > point)
+            take(s);
     }
     return child;
 }
@@ -304,10 +333,13 @@ std::pair<Network, Network> crossover(const Network& a, const Network& b, Rng& r
     std::copy_if(common.begin(), common.end(), std::back_inserter(free),
                  [](int id) { return id >= kFirstFreeNeuronId; });
     const std::vector<int>& points = free.empty() ? common : free;
-    if (points.empty()) return {a, b};
+    if (points.empty())
+        return {a, b};
     auto children = crossoverAt(a, b, pick(points, rng));
-    if (!withinCaps(children.first, caps)) children.first = a;
-    if (!withinCaps(children.second, caps)) children.second = b;
+    if (!withinCaps(children.first, caps))
+        children.first = a;
+    if (!withinCaps(children.second, caps))
+        children.second = b;
     return children;
 }
 

@@ -24,7 +24,9 @@
 namespace arbib {
 
 /// Neuron number of the motor neuron of `role`: 1..4 in MotorRole order.
-constexpr int motorNeuronId(MotorRole role) { return static_cast<int>(role) + 1; }
+constexpr int motorNeuronId(MotorRole role) {
+    return static_cast<int>(role) + 1;
+}
 constexpr int kFirstFreeNeuronId = 5;
 
 /// The smallest genome: the four motor neurons, no synapses, counters at 5 and 1.

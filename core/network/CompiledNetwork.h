@@ -4,10 +4,13 @@
 // step() allocates nothing and calls no virtuals. It produces exactly the spikes that
 // ObjectModelEvaluator produces for the same network and inputs (tested).
 #include <array>
+#include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "network/Network.h"
+#include "network/NeuronModel.h"
 #include "robot/SensorFrame.h"
 
 namespace arbib {
@@ -15,30 +18,57 @@ namespace arbib {
 class CompiledNetwork {
 public:
     CompiledNetwork() = default;
-    /// Compiles `net` for integration step `stepMs` (ms). Synapse-on-synapse connections are
-    /// ignored. Precomputes the exponential decay factors and refractory step counts.
+    /// Compiles `net` for integration step `stepMs` (ms, > 0). Synapse-on-synapse connections
+    /// are ignored. Precomputes the exponential decay factors and refractory step counts. `net`
+    /// should be valid (Network::validate()); delays are clamped to 1..kMaxDelaySteps.
     CompiledNetwork(const Network& net, double stepMs);
 
     /// All potentials at rest, nothing pending, not refractory; step counter 0.
     void reset();
-    /// Advances every neuron by one integration step; sensory neurons read `sensors`.
+    /// Advances every neuron by one integration step; sensory neurons read `sensors`. After
+    /// the call stepCount() is n for the n-th step since reset() (see docs/neuron-model.md).
     void step(const SensorFrame& sensors);
 
     int size() const { return static_cast<int>(ids_.size()); }
     int neuronId(int index) const { return ids_[index]; }
     int indexOf(int neuronId) const;  ///< -1 when absent
     bool spiked(int index) const { return spiked_[index] != 0; }
-    double potential(int index) const { return v_[index]; }
+    double potential(int index) const { return state_[index].vMv; }  ///< mV
     /// Spikes emitted in the last step by motor neurons of each MotorRole (indexed by the enum).
     const std::array<int, 4>& motorSpikes() const { return motorSpikes_; }
     std::int64_t stepCount() const { return steps_; }
     double stepMs() const { return stepMs_; }
 
 private:
-    // (implementation members are the implementer's choice)
+    /// A sensory neuron's read-out: which reading of the frame drives which neuron.
+    struct SensorTap {
+        int index;  ///< neuron index
+        SensorType type;
+        SensorMode mode;
+        std::size_t position;  ///< 0..7
+    };
+
+    // Per neuron, by dense index (the order of Network::neurons()).
     std::vector<int> ids_;
-    std::vector<double> v_;
+    std::vector<LifConstants> constants_;
+    std::vector<LifState> state_;
+    std::vector<double> stimulus_;        ///< s of the current step, 0 for non-sensory neurons
+    std::vector<std::int8_t> motorRole_;  ///< MotorRole as int, -1 for non-motor neurons
     std::vector<std::uint8_t> spiked_;
+    std::vector<SensorTap> sensorTaps_;
+    std::vector<std::pair<int, int>> idToIndex_;  ///< sorted by id
+
+    // Synapses in CSR order by presynaptic index (stable: network order within one neuron).
+    std::vector<int> rowStart_;  ///< size() + 1 offsets into the arrays below
+    std::vector<int> synPost_;
+    std::vector<double> synWeightMv_;
+    std::vector<int> synDelay_;
+
+    // Pending input: ring_[i * ringSize_ + (step % ringSize_)] is the mV arriving at neuron i in
+    // that step; ringSize_ = max delay + 1.
+    std::vector<double> ring_;
+    int ringSize_ = 1;
+
     std::array<int, 4> motorSpikes_{};
     std::int64_t steps_ = 0;
     double stepMs_ = 1.0;

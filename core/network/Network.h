@@ -13,6 +13,15 @@
 
 namespace arbib {
 
+/// Limits that validate() and the network file reader enforce.
+constexpr int kMaxNeurons = 100000;
+constexpr int kMaxSynapses = 1000000;
+constexpr int kMaxId = 2147483646;          ///< largest neuron or synapse number
+constexpr int kMaxDelaySteps = 1000;        ///< longest synaptic delay, in neuron steps
+constexpr double kMaxPotentialMv = 1000.0;  ///< |E_L|, |V_th|, |V_reset|, |weight|, gain bound
+constexpr double kMaxTimeMs = 1.0e6;        ///< upper bound of tau_m, t_ref and the motor trace tau
+constexpr double kMaxMotorGain = 1000.0;
+
 enum class NeuronKind { Sensory, Inter, Reflex, Motor };
 enum class SensorType { Ir, Light };
 /// Direct: depolarised in proportion to the stimulus (IR: nearness; light: brightness).
@@ -22,12 +31,13 @@ enum class MotorRole { LeftForward, LeftReverse, RightForward, RightReverse };
 
 /// Leaky integrate-and-fire parameters of one neuron (see docs/neuron-model.md).
 struct NeuronParams {
-    double restingMv = -70.0;     ///< E_L, the potential the membrane decays to
-    double thresholdMv = -55.0;   ///< V_th, a spike when V >= V_th
-    double resetMv = -70.0;       ///< V_reset, potential after a spike
-    double tauMs = 20.0;          ///< tau_m, membrane time constant
-    double refractoryMs = 10.0;   ///< t_ref, inputs are discarded for round(t_ref/h) steps after a spike
-    double sensorGainMv = 60.0;   ///< sensory neurons only: V_inf - E_L at full stimulus
+    double restingMv = -70.0;    ///< E_L, the potential the membrane decays to
+    double thresholdMv = -55.0;  ///< V_th, a spike when V >= V_th
+    double resetMv = -70.0;      ///< V_reset, potential after a spike
+    double tauMs = 20.0;         ///< tau_m, membrane time constant
+    /// t_ref; after a spike the neuron is held and its inputs discarded for round(t_ref / h) steps
+    double refractoryMs = 10.0;
+    double sensorGainMv = 60.0;  ///< sensory neurons only: V_inf - E_L at full stimulus
     bool operator==(const NeuronParams& o) const {
         return restingMv == o.restingMv && thresholdMv == o.thresholdMv && resetMv == o.resetMv &&
                tauMs == o.tauMs && refractoryMs == o.refractoryMs && sensorGainMv == o.sensorGainMv;
@@ -35,32 +45,45 @@ struct NeuronParams {
 };
 
 struct Neuron {
-    int id = 0;                       ///< neuron number, > 0, unique in the network
+    int id = 0;  ///< neuron number, > 0, unique in the network
     NeuronKind kind = NeuronKind::Inter;
     // Sensory neurons only:
     SensorType sensor = SensorType::Ir;
-    int sensorPosition = 0;           ///< 0..7 in the robot's read-out order
+    int sensorPosition = 0;  ///< 0..7 in the robot's read-out order
     SensorMode mode = SensorMode::Direct;
     // Motor neurons only:
     MotorRole motor = MotorRole::LeftForward;
     NeuronParams params;
     /// Where the diagram drew it, in diagram units; absent = automatic layout.
     std::optional<double> diagramX, diagramY;
-    QString label;                    ///< free text shown in the diagram, may be empty
+    QString label;  ///< free text shown in the diagram, may be empty
 };
+
+/// Equality of everything that matters for the neuron's kind: sensor fields are compared only
+/// for sensory neurons and the motor role only for motor neurons (the network file stores
+/// exactly these fields, so equal neurons are written identically).
+bool operator==(const Neuron& a, const Neuron& b);
+inline bool operator!=(const Neuron& a, const Neuron& b) {
+    return !(a == b);
+}
 
 /// A connection. Usually pre -> post neuron. When `postSynapse` is set the synapse is a
 /// synapse-on-synapse (ARBIB's learning connection): it targets another synapse instead of a
 /// neuron and `post` is 0. Evolution does not build those; the format keeps room for them and
 /// the evaluators ignore them.
 struct Synapse {
-    int id = 0;           ///< synapse number, > 0, unique in the network
-    int pre = 0;          ///< presynaptic neuron id
-    int post = 0;         ///< postsynaptic neuron id (0 for synapse-on-synapse)
+    int id = 0;                      ///< synapse number, > 0, unique in the network
+    int pre = 0;                     ///< presynaptic neuron id
+    int post = 0;                    ///< postsynaptic neuron id (0 for synapse-on-synapse)
     std::optional<int> postSynapse;  ///< target synapse id for synapse-on-synapse connections
     double weightMv = 0.0;  ///< jump of the postsynaptic potential; sign = excitatory/inhibitory
-    int delaySteps = 1;     ///< whole neuron steps between the presynaptic spike and its effect, >= 1
+    int delaySteps = 1;  ///< whole neuron steps between the presynaptic spike and its effect, >= 1
 };
+
+bool operator==(const Synapse& a, const Synapse& b);
+inline bool operator!=(const Synapse& a, const Synapse& b) {
+    return !(a == b);
+}
 
 /// How motor-neuron spikes become wheel commands (see MotorDecoder.h and docs/neuron-model.md).
 struct MotorParams {
@@ -79,11 +102,15 @@ public:
     /// Adds a neuron. If n.id == 0 a fresh id is assigned; otherwise the id must be unused.
     /// Returns the id. Throws std::invalid_argument on a duplicate id.
     int addNeuron(Neuron n);
-    /// Removes neuron `id` and all synapses from, to or onto them. Returns false if absent.
+    /// Removes neuron `id` and all synapses from, to or onto them (and, transitively, the
+    /// synapse-on-synapse connections onto those). Returns false if absent.
     bool removeNeuron(int id);
     /// Adds a synapse (fresh id when s.id == 0). Throws std::invalid_argument when pre/post do
-    /// not exist, the id is taken, or delaySteps < 1.
+    /// not exist, the id is taken, or delaySteps < 1. A synapse-on-synapse needs post == 0 and
+    /// an existing target synapse, which therefore always precedes it in synapses().
     int addSynapse(Synapse s);
+    /// Removes synapse `id` and the synapse-on-synapse connections onto it (transitively).
+    /// Returns false if absent.
     bool removeSynapse(int id);
 
     const Neuron* findNeuron(int id) const;
@@ -98,6 +125,7 @@ public:
     /// checkpoints so that numbering is reproducible).
     int nextNeuronId() const { return nextNeuronId_; }
     int nextSynapseId() const { return nextSynapseId_; }
+    /// Sets the id counters; validate() reports counters not above the largest id in use.
     void setNextIds(int neuron, int synapse);
 
     /// Human-readable problems (dangling ids, bad ranges, NaN); empty when valid.

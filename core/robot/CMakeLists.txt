@@ -1,1 +1,6 @@
-target_sources(arbib-core PRIVATE)
+target_sources(arbib-core PRIVATE
+  BoxScale.h
+  Khepera.cpp Khepera.h
+  ObstacleRaster.cpp ObstacleRaster.h
+  SensorFrame.h
+)

@@ -17,14 +17,14 @@ namespace arbib {
 enum class IrModel { Michel1996, KheperaII };
 
 struct KheperaParams {
-    double radius = 0.0275;        ///< body radius (m), 55 mm diameter
-    double wheelBase = 0.053;      ///< distance between the wheels (m), real robot
+    double radius = 0.0275;    ///< body radius (m), 55 mm diameter
+    double wheelBase = 0.053;  ///< distance between the wheels (m), real robot
     IrModel irModel = IrModel::Michel1996;
-    bool sensorNoise = true;       ///< Michel's IR x U[0.9,1.1) and light x U[0.95,1.05) factors
-    bool motorNoise = true;        ///< translation x U[0.9,1.1), rotation x U[0.95,1.05)
+    bool sensorNoise = true;  ///< Michel's IR x U[0.9,1.1) and light x U[0.95,1.05) factors
+    bool motorNoise = true;   ///< translation x U[0.9,1.1), rotation x U[0.95,1.05)
     double translationNoise = 0.10;
     double rotationNoise = 0.05;
-    bool lightOcclusion = true;    ///< obstacles between a lamp and a sensor block its light
+    bool lightOcclusion = true;  ///< obstacles between a lamp and a sensor block its light
 };
 
 /// Pose of sensor i in the robot frame (x forward, y left; metres) and its axis (rad).
@@ -32,6 +32,16 @@ struct SensorPose {
     double x, y, heading;
 };
 SensorPose sensorPose(int index);
+
+/// The Khepera II proximity calibration (khepera.md), piecewise linear in distance: 1023 at
+/// <= 8 mm, 1000 @ 10, 450 @ 20, 275 @ 30, 190 @ 40, 150 @ 50, 125 @ 60, 100 @ 80, 80 @ 100 mm,
+/// then linear to 0 at 150 mm and 0 beyond. `distance` in metres.
+double kheperaIIProximity(double distance);
+
+/// Largest distance (m) at which the Khepera II IR model sees anything.
+constexpr double kKheperaIIRange = 0.150;
+/// Lamps farther than this (m, sensor to lamp centre) do not affect the Michel light model.
+constexpr double kLightRange = 0.250;
 
 class KheperaSim {
 public:
@@ -50,12 +60,26 @@ public:
     /// Places the robot; if that overlaps an obstacle it is pushed out to the nearest free pose.
     void setPose(const Pose& pose);
 
-    /// Reads all 16 sensors at the current pose (raw robot units, see SensorFrame).
+    /// Reads all 16 sensors at the current pose (raw robot units, see SensorFrame); models in
+    /// docs/robot-model.md. With sensorNoise, draws exactly 16 variates from `rng`, in this
+    /// order: IR 0..7 (Michel: uniformInt(0, 6) when the raw sum is below 7, else one
+    /// uniform(0.9, 1.1); Khepera II: one uniform(0.9, 1.1)), then light 0..7 (one
+    /// uniform(0.95, 1.05) each). Without sensorNoise it draws nothing. Allocates nothing.
     SensorFrame sense(Rng& rng) const;
     /// Drives for `dt` seconds at the commanded wheel speeds (m/s) with motor noise, then
     /// resolves contacts. Returns the number of obstacles (and border sides) in contact after
-    /// the move; 0 means the robot moved freely.
+    /// the move; 0 means the robot moved freely. With motorNoise, draws exactly 2 variates per
+    /// call: the translation factor, then the rotation factor. Exact arc integration in
+    /// substeps of at most radius / 4 of travel; after each substep the body is pushed out of
+    /// obstacles (Box2D manifolds) and kept inside the arena, so it never overlaps anything by
+    /// more than 0.01 mm. Allocates nothing.
     int move(const WheelSpeeds& command, double dt, Rng& rng);
+
+    /// Gap (m) between the body and the nearest obstacle or arena side, exact geometry;
+    /// negative when overlapping.
+    double clearance() const;
+    /// Obstacles and arena sides touching the body (within 0.01 mm) at the current pose.
+    int contactCount() const;
 
 private:
     struct Impl;

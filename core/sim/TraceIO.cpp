@@ -2,7 +2,7 @@
 
 #include <QFile>
 #include <cmath>
-#include <cstdio>
+#include <charconv>
 
 #include "util/InputError.h"
 
@@ -44,13 +44,9 @@ QByteArray commentBlock(const QStringList& comments) {
 }  // namespace
 
 QByteArray csvNumber(double x) {
-    // 'g' with 17 significant digits is exact but noisy; shortest round trip via %.17g fallback.
     char buf[32];
-    for (int prec = 6; prec <= 17; ++prec) {
-        std::snprintf(buf, sizeof buf, "%.*g", prec, x);
-        if (std::strtod(buf, nullptr) == x) break;
-    }
-    return QByteArray(buf);
+    const auto res = std::to_chars(buf, buf + sizeof buf, x);  // shortest round trip, "C" locale
+    return QByteArray(buf, static_cast<int>(res.ptr - buf));
 }
 
 TraceWriter::TraceWriter(const QString& path, const QStringList& comments)

@@ -21,13 +21,13 @@ struct ObjectSize {
 ObjectSize defaultSize(ObjectKind kind);
 
 struct WorldObject {
-    int id = 0;                 ///< stable id within the world, > 0
+    int id = 0;  ///< stable id within the world, > 0
     ObjectKind kind = ObjectKind::Brick;
-    double x = 0.0, y = 0.0;    ///< centre (m)
-    double angle = 0.0;         ///< rotation of the length axis from +x (rad)
-    double length = 0.05;       ///< m
-    double width = 0.02;        ///< m
-    bool lampOn = true;         ///< lamps only: emitting light
+    double x = 0.0, y = 0.0;  ///< centre (m)
+    double angle = 0.0;       ///< rotation of the length axis from +x (rad)
+    double length = 0.05;     ///< m
+    double width = 0.02;      ///< m
+    bool lampOn = true;       ///< lamps only: emitting light
 };
 
 class World {
@@ -50,9 +50,20 @@ public:
 
     /// Problems (NaN, non-positive sizes, objects outside the arena, duplicate ids); empty = valid.
     std::vector<QString> validate() const;
+    /// Exact equality of every field (lampOn compared for lamps only).
     bool operator==(const World& o) const;
+    bool operator!=(const World& o) const { return !(*this == o); }
 };
 
+/// Lower-case name used in files and the UI: "wall", "brick", "lamp", "cork", "rect".
 QString toString(ObjectKind k);
+/// Inverse of toString(); false (and `out` untouched) for an unknown name.
+bool objectKindFromString(const QString& name, ObjectKind& out);
+/// All kinds, in enum order.
+std::vector<ObjectKind> allObjectKinds();
+
+/// Tolerance (m) with which validate() accepts corners on or just beyond the arena border, so
+/// that walls built with cos/sin of right angles are not rejected for rounding.
+constexpr double kArenaTolerance = 1e-9;
 
 }  // namespace arbib

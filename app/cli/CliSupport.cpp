@@ -1,0 +1,84 @@
+#include "cli/CliSupport.h"
+
+#include <cmath>
+#include <cstdio>
+#include <exception>
+
+#include "util/InputError.h"
+
+namespace arbib::cli {
+
+void err(const QString& line) {
+    std::fputs(line.toUtf8().constData(), stderr);
+    std::fputc('\n', stderr);
+    std::fflush(stderr);
+}
+
+void out(const QString& line) {
+    std::fputs(line.toUtf8().constData(), stdout);
+    std::fputc('\n', stdout);
+}
+
+void parseOrThrow(QCommandLineParser& parser, const QString& command, const QStringList& args) {
+    parser.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);
+    QStringList full = args;
+    full.prepend(QStringLiteral("arbib ") + command);
+    if (!parser.parse(full)) {
+        throw InputError(QStringLiteral("arbib ") + command, parser.errorText());
+    }
+    if (!parser.positionalArguments().isEmpty()) {
+        throw InputError(QStringLiteral("arbib ") + command,
+                         QStringLiteral("unexpected argument '%1'").arg(parser.positionalArguments().first()));
+    }
+}
+
+long long intOption(const QCommandLineParser& p, const QString& name, long long min, long long max,
+                    long long fallback) {
+    if (!p.isSet(name)) return fallback;
+    bool ok = false;
+    const long long v = p.value(name).toLongLong(&ok);
+    if (!ok || v < min || v > max) {
+        throw InputError(QStringLiteral("--") + name,
+                         QStringLiteral("expected a whole number from %1 to %2, got '%3'")
+                             .arg(min)
+                             .arg(max)
+                             .arg(p.value(name)));
+    }
+    return v;
+}
+
+double doubleOption(const QCommandLineParser& p, const QString& name, double min, double max,
+                    double fallback) {
+    if (!p.isSet(name)) return fallback;
+    bool ok = false;
+    const double v = p.value(name).toDouble(&ok);
+    if (!ok || !std::isfinite(v) || v < min || v > max) {
+        throw InputError(QStringLiteral("--") + name,
+                         QStringLiteral("expected a number from %1 to %2, got '%3'")
+                             .arg(min)
+                             .arg(max)
+                             .arg(p.value(name)));
+    }
+    return v;
+}
+
+QString requiredOption(const QCommandLineParser& p, const QString& name) {
+    if (!p.isSet(name) || p.value(name).isEmpty()) {
+        throw InputError(QStringLiteral("--") + name, QStringLiteral("this option is required"));
+    }
+    return p.value(name);
+}
+
+int guarded(const std::function<int()>& body) {
+    try {
+        return body();
+    } catch (const InputError& e) {
+        err(QStringLiteral("arbib: ") + e.message());
+        return kExitBadInput;
+    } catch (const std::exception& e) {
+        err(QStringLiteral("arbib: internal error: ") + QString::fromUtf8(e.what()));
+        return kExitFailure;
+    }
+}
+
+}  // namespace arbib::cli

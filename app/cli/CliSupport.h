@@ -1,0 +1,37 @@
+#pragma once
+// Shared plumbing of the CLI subcommands: option parsing with range checks, loading networks and
+// worlds with errors that name the file, and the exit-status convention.
+#include <QCommandLineParser>
+#include <QString>
+#include <functional>
+
+#include "network/Network.h"
+#include "world/World.h"
+
+namespace arbib::cli {
+
+constexpr int kExitOk = 0;
+constexpr int kExitFailure = 1;
+constexpr int kExitBadInput = 2;
+
+/// Parses `args` (without program and command names) with `parser`; on an unknown option or
+/// missing value throws InputError("arbib <command>", ...).
+void parseOrThrow(QCommandLineParser& parser, const QString& command, const QStringList& args);
+
+/// Value of an integer / real option in [min, max]; `fallback` when absent.
+long long intOption(const QCommandLineParser& p, const QString& name, long long min, long long max,
+                    long long fallback);
+double doubleOption(const QCommandLineParser& p, const QString& name, double min, double max,
+                    double fallback);
+/// A required option's value; throws InputError when absent.
+QString requiredOption(const QCommandLineParser& p, const QString& name);
+
+/// Runs `body`, turning InputError into "arbib: message" on stderr and status 2, and any other
+/// exception into status 1. Never lets an exception escape.
+int guarded(const std::function<int()>& body);
+
+/// Prints to stderr / stdout (UTF-8, unbuffered for stderr).
+void err(const QString& line);
+void out(const QString& line);
+
+}  // namespace arbib::cli

@@ -1,0 +1,12 @@
+#pragma once
+// The subcommands of the `arbib` CLI. Each takes the arguments after its own name and returns
+// the process exit status: 0 success, 1 runtime failure, 2 bad input (usage, files, values).
+#include <QStringList>
+
+namespace arbib::cli {
+
+int runCommand(const QStringList& args);
+int classifyCommand(const QStringList& args);
+int evolveCommand(const QStringList& args);
+
+}  // namespace arbib::cli

@@ -1,0 +1,23 @@
+# arbib-workbench: the GUI executable (window wiring lives in arbib-widgets; this is main and
+# the resources).
+qt_add_executable(arbib-workbench WIN32 main.cpp)
+target_link_libraries(arbib-workbench PRIVATE arbib-widgets arbib-warnings)
+target_compile_definitions(arbib-workbench PRIVATE
+                           ARBIB_VERSION="${PROJECT_VERSION}")
+set_target_properties(arbib-workbench PROPERTIES AUTOMOC ON)
+
+# Resources keep their repository paths: :/examples/networks/figure2.json, :/resources/....
+set(arbib_workbench_resources ${PROJECT_SOURCE_DIR}/resources/arbib-workbench.svg)
+set(arbib_default_network ${PROJECT_SOURCE_DIR}/examples/networks/figure2.json)
+# Re-configure when a file appears in examples/networks, so the example is picked up once written.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/networks)
+if(EXISTS ${arbib_default_network})
+  list(APPEND arbib_workbench_resources ${arbib_default_network})
+else()
+  message(WARNING "${arbib_default_network} is missing: arbib-workbench will start without a network")
+endif()
+qt_add_resources(arbib-workbench "workbench"
+  PREFIX "/"
+  BASE ${PROJECT_SOURCE_DIR}
+  FILES ${arbib_workbench_resources}
+)

@@ -1,0 +1,187 @@
+#include "evolution/EvolutionJob.h"
+
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QLocale>
+#include <QStringList>
+#include <memory>
+
+#include "network/NetworkJson.h"
+#include "util/AtomicFile.h"
+#include "util/InputError.h"
+
+namespace arbib {
+
+namespace {
+
+QString num(double x) {
+    return QString::number(x, 'g', QLocale::FloatingPointShortest);
+}
+
+QString statsPreamble(const EvolutionConfig& config, int run) {
+    return QStringLiteral(
+               "# arbib evolve statistics: run %1 of %2\n"
+               "# seed=%3 master_seed=%4 config_hash=%5 program_version=%6\n%7\n")
+        .arg(run)
+        .arg(config.runs)
+        .arg(runSeed(config, run))
+        .arg(config.seed)
+        .arg(configHashString(config), evolutionProgramVersion(), statsCsvHeader());
+}
+
+void appendLine(const QString& path, const QString& line) {
+    QFile f(path);
+    if (!f.open(QIODevice::WriteOnly | QIODevice::Append)) {
+        throw InputError(path, QStringLiteral("cannot append: %1").arg(f.errorString()));
+    }
+    const QByteArray bytes = (line + QLatin1Char('\n')).toUtf8();
+    if (f.write(bytes) != bytes.size() || !f.flush()) {
+        throw InputError(path, QStringLiteral("write failed: %1").arg(f.errorString()));
+    }
+}
+
+/// Keeps the preamble and the rows of generations 0..lastGeneration (rows written after the
+/// checkpoint by an interrupted job are dropped).
+void truncateStats(const QString& path, int lastGeneration, const QString& preamble) {
+    if (!QFileInfo::exists(path)) {
+        writeFileAtomically(path, preamble.toUtf8());
+        return;
+    }
+    const QStringList lines = QString::fromUtf8(readWholeFile(path)).split(QLatin1Char('\n'));
+    QString kept;
+    for (const QString& line : lines) {
+        if (line.isEmpty())
+            continue;
+        bool isRow = false;
+        const int generation = line.section(QLatin1Char(','), 0, 0).toInt(&isRow);
+        if (isRow && generation > lastGeneration)
+            continue;
+        kept += line + QLatin1Char('\n');
+    }
+    writeFileAtomically(path, kept.toUtf8());
+}
+
+/// Removes what an earlier job wrote into `dir` (run directories and config.json only).
+void clearJob(const QString& outDir) {
+    QDir dir(outDir);
+    const QStringList runs =
+        dir.entryList({QStringLiteral("run-*")}, QDir::Dirs | QDir::NoDotAndDotDot);
+    for (const QString& r : runs) {
+        if (!QDir(dir.filePath(r)).removeRecursively()) {
+            throw InputError(dir.filePath(r), QStringLiteral("cannot remove the earlier run"));
+        }
+    }
+    QFile::remove(dir.filePath(QStringLiteral("config.json")));
+}
+
+}  // namespace
+
+QString statsCsvHeader() {
+    return QStringLiteral(
+        "generation,evaluations,best,mean,median,min,std,best_so_far,mean_neurons,"
+        "mean_synapses,diversity,wall_time_s");
+}
+
+QString statsCsvRow(const GenerationStats& s) {
+    return QStringList{QString::number(s.generation),
+                       QString::number(s.evaluations),
+                       num(s.best),
+                       num(s.mean),
+                       num(s.median),
+                       num(s.min),
+                       num(s.stddev),
+                       num(s.bestSoFar),
+                       num(s.meanNeurons),
+                       num(s.meanSynapses),
+                       num(s.diversity),
+                       QString::number(s.wallTimeS, 'f', 3)}
+        .join(QLatin1Char(','));
+}
+
+QString runDirectory(const QString& outDir, int run) {
+    return QDir(outDir).filePath(QStringLiteral("run-%1").arg(run, 2, 10, QLatin1Char('0')));
+}
+
+JobOutcome runEvolutionJob(const EvolutionConfig& config, const World& world,
+                           const EvolutionJobOptions& options, const std::atomic<bool>* cancel,
+                           const std::function<void(const EvolutionProgress&)>& progress) {
+    checkEvolutionConfig(config, QStringLiteral("evolution configuration"));
+    const QDir dir(options.outDir);
+    const QString configPath = dir.filePath(QStringLiteral("config.json"));
+    if (dir.exists() && !dir.isEmpty()) {
+        if (options.resume) {
+            if (!QFileInfo::exists(configPath)) {
+                throw InputError(options.outDir,
+                                 QStringLiteral("has no config.json, so it holds no evolution "
+                                                "job to resume"));
+            }
+            const EvolutionConfig stored = readEvolutionConfigFile(configPath);
+            if (stored != config) {
+                throw InputError(configPath,
+                                 QStringLiteral("the job was started with another configuration "
+                                                "(hash %1, now %2); resume it with the same "
+                                                "options, or use --force to start again")
+                                     .arg(configHashString(stored), configHashString(config)));
+            }
+        } else if (options.force) {
+            clearJob(options.outDir);
+        } else {
+            throw InputError(options.outDir,
+                             QStringLiteral("already exists and is not empty; use --resume to "
+                                            "continue the job in it or --force to replace it"));
+        }
+    }
+    if (!QDir().mkpath(options.outDir)) {
+        throw InputError(options.outDir, QStringLiteral("cannot create the directory"));
+    }
+    writeEvolutionConfigFile(configPath, config);
+
+    for (int r = 0; r < config.runs; ++r) {
+        const QString runDir = runDirectory(options.outDir, r);
+        if (!QDir().mkpath(runDir)) {
+            throw InputError(runDir, QStringLiteral("cannot create the directory"));
+        }
+        const QString statsPath = QDir(runDir).filePath(QStringLiteral("stats.csv"));
+        const QString checkpointPath = QDir(runDir).filePath(QStringLiteral("checkpoint.json"));
+        const QString preamble = statsPreamble(config, r);
+        std::unique_ptr<EvolutionRun> run;
+        if (options.resume && QFileInfo::exists(checkpointPath)) {
+            const EvolutionCheckpoint cp =
+                parseCheckpoint(readWholeFile(checkpointPath, 1ll << 30), checkpointPath);
+            if (cp.config != config || cp.run != r) {
+                throw InputError(checkpointPath,
+                                 QStringLiteral("belongs to another job or run (run %1, config "
+                                                "hash %2)")
+                                     .arg(cp.run)
+                                     .arg(configHashString(cp.config)));
+            }
+            run = std::make_unique<EvolutionRun>(cp, world);
+            truncateStats(statsPath, cp.generation, preamble);
+        } else {
+            run = std::make_unique<EvolutionRun>(config, world, r);
+            writeFileAtomically(statsPath, preamble.toUtf8());
+        }
+        run->setThreads(options.threads);
+        run->setCancelFlag(cancel);
+        while (!run->finished()) {
+            if (!run->runGeneration())
+                return JobOutcome::Cancelled;
+            const GenerationStats& s = run->lastStats();
+            appendLine(statsPath, statsCsvRow(s));
+            writeNetworkFile(
+                QDir(runDir).filePath(
+                    QStringLiteral("best-gen-%1.json").arg(s.generation, 3, 10, QLatin1Char('0'))),
+                run->best());
+            writeFileAtomically(checkpointPath, checkpointToJson(run->checkpoint()));
+            if (progress)
+                progress({r, config.runs, config.generations, s});
+            if (cancel != nullptr && cancel->load() && !run->finished()) {
+                return JobOutcome::Cancelled;
+            }
+        }
+    }
+    return JobOutcome::Finished;
+}
+
+}  // namespace arbib

@@ -1,0 +1,365 @@
+#include "evolution/EvolutionRun.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <mutex>
+#include <numeric>
+#include <thread>
+
+#include "evolution/Fitness.h"
+#include "evolution/GenomeOperators.h"
+#include "evolution/SusSelection.h"
+#include "network/NetworkJson.h"
+#include "util/InputError.h"
+#include "util/JsonReader.h"
+
+#ifndef ARBIB_EVOLUTION_VERSION
+#define ARBIB_EVOLUTION_VERSION "unknown"
+#endif
+
+namespace arbib {
+
+namespace {
+
+const QString kCheckpointFormat = QStringLiteral("arbib-evolution-checkpoint");
+constexpr int kCheckpointVersion = 1;
+constexpr double kMaxExactInteger = 9007199254740991.0;
+
+QString hex64(std::uint64_t v) {
+    return QStringLiteral("%1").arg(v, 16, 16, QLatin1Char('0'));
+}
+
+std::uint64_t parseHex64(const JsonReader& r, const QJsonValue& v, const QString& path) {
+    bool ok = false;
+    const std::uint64_t x = v.isString() ? v.toString().toULongLong(&ok, 16) : 0;
+    if (!ok)
+        r.fail(path, QStringLiteral("expected a string of hexadecimal digits"));
+    return x;
+}
+
+/// The sorted set of structure tokens of a network (see GenerationStats::diversity).
+std::vector<std::uint64_t> structureTokens(const Network& net) {
+    std::vector<std::uint64_t> t;
+    t.reserve(net.neurons().size() + net.synapses().size());
+    for (const Neuron& n : net.neurons()) {
+        t.push_back((static_cast<std::uint64_t>(n.id) << 2) |
+                    static_cast<std::uint64_t>(static_cast<int>(n.kind)));
+    }
+    for (const Synapse& s : net.synapses()) {
+        t.push_back((1ull << 63) | (static_cast<std::uint64_t>(s.pre) << 31) |
+                    static_cast<std::uint64_t>(s.post));
+    }
+    std::sort(t.begin(), t.end());
+    t.erase(std::unique(t.begin(), t.end()), t.end());
+    return t;
+}
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+}  // namespace
+
+bool GenerationStats::operator==(const GenerationStats& o) const {
+    return generation == o.generation && evaluations == o.evaluations && best == o.best &&
+           mean == o.mean && median == o.median && min == o.min && stddev == o.stddev &&
+           bestSoFar == o.bestSoFar && meanNeurons == o.meanNeurons &&
+           meanSynapses == o.meanSynapses && diversity == o.diversity;
+}
+
+std::uint64_t runSeed(const EvolutionConfig& config, int run) {
+    return Rng::derive(config.seed, static_cast<std::uint64_t>(run));
+}
+
+QString evolutionProgramVersion() {
+    return QStringLiteral(ARBIB_EVOLUTION_VERSION);
+}
+
+double structuralDiversity(const std::vector<Network>& population) {
+    const std::size_t n = population.size();
+    if (n < 2)
+        return 0.0;
+    std::vector<std::vector<std::uint64_t>> tokens;
+    tokens.reserve(n);
+    for (const Network& net : population) tokens.push_back(structureTokens(net));
+    double sum = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+        for (std::size_t j = i + 1; j < n; ++j) {
+            const auto& a = tokens[i];
+            const auto& b = tokens[j];
+            std::size_t common = 0;
+            for (std::size_t x = 0, y = 0; x < a.size() && y < b.size();) {
+                if (a[x] < b[y]) {
+                    ++x;
+                } else if (b[y] < a[x]) {
+                    ++y;
+                } else {
+                    ++common, ++x, ++y;
+                }
+            }
+            const std::size_t united = a.size() + b.size() - common;
+            if (united > 0)
+                sum += 1.0 - static_cast<double>(common) / static_cast<double>(united);
+        }
+    }
+    return sum / (0.5 * static_cast<double>(n) * static_cast<double>(n - 1));
+}
+
+EvolutionRun::EvolutionRun(const EvolutionConfig& config, const World& world, int run)
+    : config_(config), world_(world), run_(run), seed_(runSeed(config, run)), rng_(seed_) {
+    checkEvolutionConfig(config_, QStringLiteral("evolution configuration"));
+}
+
+EvolutionRun::EvolutionRun(const EvolutionCheckpoint& cp, const World& world)
+    : EvolutionRun(cp.config, world, cp.run) {
+    rng_.setState(cp.rng);
+    generation_ = cp.generation;
+    evaluations_ = cp.evaluations;
+    bestSoFar_ = cp.bestSoFar;
+    population_ = cp.population;
+    scores_ = cp.scores;
+}
+
+int EvolutionRun::threads() const {
+    if (threads_ > 0)
+        return threads_;
+    return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+}
+
+int EvolutionRun::bestIndex() const {
+    if (scores_.empty())
+        return 0;
+    return static_cast<int>(std::max_element(scores_.begin(), scores_.end()) - scores_.begin());
+}
+
+std::vector<Network> EvolutionRun::initialPopulation() {
+    const GenomeOperators ops(config_.operators);
+    std::vector<Network> pop;
+    pop.reserve(static_cast<std::size_t>(config_.populationSize));
+    for (int i = 0; i < config_.populationSize; ++i) {
+        Network net = motorOnlyNetwork();
+        const int n = rng_.uniformInt(config_.initialOperatorsMin, config_.initialOperatorsMax);
+        for (int k = 0; k < n; ++k) ops.applyRandom(net, rng_, true);
+        pop.push_back(std::move(net));
+    }
+    return pop;
+}
+
+void EvolutionRun::mutate(Network& child) {
+    const GenomeOperators ops(config_.operators);
+    for (int k = 0; k < config_.mutationAttempts; ++k) {
+        if (rng_.bernoulli(config_.mutationProbability))
+            ops.applyRandom(child, rng_);
+    }
+    ops.perturbWeights(child, rng_, config_.weightPerturbationProbability,
+                       config_.weightPerturbationSdMv);
+}
+
+std::vector<Network> EvolutionRun::nextPopulation() {
+    const std::size_t p = static_cast<std::size_t>(config_.populationSize);
+    std::vector<int> order(population_.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [this](int a, int b) {
+        return scores_[static_cast<std::size_t>(a)] > scores_[static_cast<std::size_t>(b)];
+    });
+    std::vector<Network> next;
+    next.reserve(p);
+    const std::size_t elites = std::min(static_cast<std::size_t>(config_.eliteCount), order.size());
+    for (std::size_t e = 0; e < elites; ++e) {
+        next.push_back(population_[static_cast<std::size_t>(order[e])]);
+    }
+
+    const std::vector<int> pool = SusSelection::select(SusSelection::shiftedFitness(scores_),
+                                                       static_cast<int>(p - next.size()), rng_);
+    auto parent = [this, &pool](std::size_t i) -> const Network& {
+        return population_[static_cast<std::size_t>(pool[i])];
+    };
+    for (std::size_t i = 0; i < pool.size() && next.size() < p; i += 2) {
+        if (i + 1 >= pool.size()) {
+            Network child = parent(i);
+            mutate(child);
+            next.push_back(std::move(child));
+            break;
+        }
+        std::pair<Network, Network> children =
+            rng_.bernoulli(config_.crossoverProbability)
+                ? crossover(parent(i), parent(i + 1), rng_, config_.operators)
+                : std::pair<Network, Network>(parent(i), parent(i + 1));
+        mutate(children.first);
+        next.push_back(std::move(children.first));
+        if (next.size() < p) {
+            mutate(children.second);
+            next.push_back(std::move(children.second));
+        }
+    }
+    return next;
+}
+
+bool EvolutionRun::evaluate(const std::vector<Network>& pop, int generation,
+                            std::vector<double>& scores) {
+    const std::vector<Pose> starts = startPosesFor(world_, config_.evaluation, rng_);
+    scores.assign(pop.size(), 0.0);
+    std::atomic<std::size_t> next{0};
+    std::atomic<bool> stopped{false};
+    std::exception_ptr failure;
+    std::mutex failureMutex;
+    auto worker = [&]() {
+        for (;;) {
+            if (cancel_ != nullptr && cancel_->load(std::memory_order_relaxed)) {
+                stopped = true;
+                return;
+            }
+            const std::size_t i = next.fetch_add(1);
+            if (i >= pop.size() || stopped)
+                return;
+            try {
+                const std::uint64_t seed =
+                    Rng::derive(seed_, static_cast<std::uint64_t>(generation), i);
+                scores[i] = evaluateNetwork(world_, pop[i], config_.evaluation, starts, seed);
+            } catch (...) {
+                const std::lock_guard<std::mutex> lock(failureMutex);
+                if (!failure)
+                    failure = std::current_exception();
+                stopped = true;
+                return;
+            }
+        }
+    };
+    const int n = std::min(threads(), static_cast<int>(pop.size()));
+    std::vector<std::thread> pool;
+    for (int t = 1; t < n; ++t) pool.emplace_back(worker);
+    worker();
+    for (std::thread& t : pool) t.join();
+    if (failure)
+        std::rethrow_exception(failure);
+    return !stopped;
+}
+
+bool EvolutionRun::runGeneration() {
+    if (finished())
+        return false;
+    const auto t0 = std::chrono::steady_clock::now();
+    const Rng::State before = rng_.state();
+    const int g = generation_ + 1;
+    std::vector<Network> pop = g == 0 ? initialPopulation() : nextPopulation();
+    std::vector<double> scores;
+    if (!evaluate(pop, g, scores)) {
+        rng_.setState(before);
+        return false;
+    }
+    population_ = std::move(pop);
+    scores_ = std::move(scores);
+    generation_ = g;
+    evaluations_ += static_cast<std::int64_t>(population_.size());
+
+    GenerationStats s;
+    s.generation = g;
+    s.evaluations = evaluations_;
+    const double n = static_cast<double>(scores_.size());
+    s.best = *std::max_element(scores_.begin(), scores_.end());
+    s.min = *std::min_element(scores_.begin(), scores_.end());
+    s.mean = std::accumulate(scores_.begin(), scores_.end(), 0.0) / n;
+    double sq = 0.0;
+    for (double a : scores_) sq += (a - s.mean) * (a - s.mean);
+    s.stddev = std::sqrt(sq / n);
+    s.median = median(scores_);
+    bestSoFar_ = g == 0 ? s.best : std::max(bestSoFar_, s.best);
+    s.bestSoFar = bestSoFar_;
+    double neurons = 0.0, synapses = 0.0;
+    for (const Network& net : population_) {
+        neurons += static_cast<double>(net.neurons().size());
+        synapses += static_cast<double>(net.synapses().size());
+    }
+    s.meanNeurons = neurons / n;
+    s.meanSynapses = synapses / n;
+    s.diversity = structuralDiversity(population_);
+    s.wallTimeS = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    stats_ = s;
+    return true;
+}
+
+EvolutionCheckpoint EvolutionRun::checkpoint() const {
+    EvolutionCheckpoint cp;
+    cp.programVersion = evolutionProgramVersion();
+    cp.config = config_;
+    cp.run = run_;
+    cp.generation = generation_;
+    cp.evaluations = evaluations_;
+    cp.bestSoFar = bestSoFar_;
+    cp.rng = rng_.state();
+    cp.population = population_;
+    cp.scores = scores_;
+    return cp;
+}
+
+QByteArray checkpointToJson(const EvolutionCheckpoint& cp) {
+    QJsonArray pop;
+    for (std::size_t i = 0; i < cp.population.size(); ++i) {
+        QJsonObject ind;
+        ind.insert(QStringLiteral("score"), i < cp.scores.size() ? cp.scores[i] : 0.0);
+        ind.insert(QStringLiteral("network"),
+                   QJsonDocument::fromJson(networkToJson(cp.population[i])).object());
+        pop.append(ind);
+    }
+    QJsonArray rng;
+    for (std::uint64_t w : cp.rng.words) rng.append(hex64(w));
+    QJsonObject root;
+    root.insert(QStringLiteral("format"), kCheckpointFormat);
+    root.insert(QStringLiteral("version"), kCheckpointVersion);
+    root.insert(QStringLiteral("program_version"), cp.programVersion);
+    root.insert(QStringLiteral("config"), evolutionConfigToJson(cp.config));
+    root.insert(QStringLiteral("config_hash"), configHashString(cp.config));
+    root.insert(QStringLiteral("run"), cp.run);
+    root.insert(QStringLiteral("run_seed"), hex64(runSeed(cp.config, cp.run)));
+    root.insert(QStringLiteral("generation"), cp.generation);
+    root.insert(QStringLiteral("evaluations"), static_cast<double>(cp.evaluations));
+    root.insert(QStringLiteral("best_so_far"), cp.bestSoFar);
+    root.insert(QStringLiteral("rng_state"), rng);
+    root.insert(QStringLiteral("population"), pop);
+    return QJsonDocument(root).toJson(QJsonDocument::Compact);
+}
+
+EvolutionCheckpoint parseCheckpoint(const QByteArray& data, const QString& source) {
+    JsonReader r(source);
+    const QJsonObject root = r.parseRoot(data, kCheckpointFormat, kCheckpointVersion);
+    EvolutionCheckpoint cp;
+    cp.programVersion = r.string(root, QString(), QStringLiteral("program_version"));
+    cp.config = evolutionConfigFromJson(r.object(root, QString(), QStringLiteral("config")),
+                                        source + QStringLiteral(" (config)"));
+    cp.run = r.integer(root, QString(), QStringLiteral("run"), 0, cp.config.runs - 1);
+    cp.generation =
+        r.integer(root, QString(), QStringLiteral("generation"), 0, cp.config.generations - 1);
+    cp.evaluations = static_cast<std::int64_t>(
+        r.number(root, QString(), QStringLiteral("evaluations"), 0.0, kMaxExactInteger));
+    cp.bestSoFar = r.number(root, QString(), QStringLiteral("best_so_far"), -1e300, 1e300);
+    const QJsonArray rng = r.array(root, QString(), QStringLiteral("rng_state"), 4);
+    if (rng.size() != 4)
+        r.fail(QStringLiteral("rng_state"), QStringLiteral("expected 4 words"));
+    for (int i = 0; i < 4; ++i) {
+        cp.rng.words[i] = parseHex64(r, rng.at(i), QStringLiteral("rng_state[%1]").arg(i));
+    }
+    const QJsonArray pop = r.array(root, QString(), QStringLiteral("population"));
+    if (pop.size() != cp.config.populationSize) {
+        r.fail(QStringLiteral("population"),
+               QStringLiteral("%1 individuals, the configuration says %2")
+                   .arg(pop.size())
+                   .arg(cp.config.populationSize));
+    }
+    for (int i = 0; i < pop.size(); ++i) {
+        const QString path = QStringLiteral("population[%1]").arg(i);
+        const QJsonObject ind = r.element(pop, QStringLiteral("population"), i);
+        cp.scores.push_back(r.number(ind, path, QStringLiteral("score"), -1e300, 1e300));
+        const QJsonObject net = r.object(ind, path, QStringLiteral("network"));
+        cp.population.push_back(parseNetwork(QJsonDocument(net).toJson(QJsonDocument::Compact),
+                                             source + QStringLiteral(" at ") + path));
+    }
+    return cp;
+}
+
+}  // namespace arbib

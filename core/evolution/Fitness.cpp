@@ -1,0 +1,101 @@
+#include "evolution/Fitness.h"
+
+#include <cmath>
+
+#include "world/RectGeometry.h"
+
+namespace arbib {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+}  // namespace
+
+void Accumulator::add(const SensorFrame& sensors, const std::array<int, 4>& motorSpikes) {
+    for (int i = 0; i < kSensorCount; ++i) {
+        ir[static_cast<std::size_t>(i)] += sensors.ir[static_cast<std::size_t>(i)];
+        light[static_cast<std::size_t>(i)] += sensors.light[static_cast<std::size_t>(i)];
+    }
+    for (std::size_t r = 0; r < 4; ++r) motor[r] += motorSpikes[r];
+    ++steps;
+}
+
+double Accumulator::scaledValue(const std::array<double, 20>& k) const {
+    if (steps <= 0)
+        return 0.0;
+    double sIr = 0.0, sLight = 0.0;
+    for (std::size_t i = 0; i < kSensorCount; ++i) {
+        sIr += k[i] * ir[i];
+        sLight += k[i + 8] * light[i];
+    }
+    const double mLeft = k[16] * motor[0] + k[17] * motor[1];
+    const double mRight = k[18] * motor[2] + k[19] * motor[3];
+    return (sIr + sLight + mLeft + mRight) / static_cast<double>(steps);
+}
+
+SimulationParams evaluationSimulationParams(const EvaluationParams& e, std::uint64_t seed) {
+    SimulationParams p;
+    p.controlPeriodS = e.controlPeriodS;
+    p.neuronSubsteps = e.neuronSubsteps;
+    p.maxWheelSpeed = e.maxWheelSpeed;
+    p.robot.sensorNoise = e.sensorNoise;
+    p.robot.motorNoise = e.motorNoise;
+    p.seed = seed;
+    return p;
+}
+
+Accumulator runTrial(const World& world, const Network& net, const SimulationParams& params,
+                     const Pose& start, int steps) {
+    Simulation sim(world, net, params);
+    sim.setPose(start);
+    Accumulator acc;
+    for (int s = 0; s < steps; ++s) {
+        sim.step();
+        acc.add(sim.lastRecord().sensors, sim.lastMotorSpikes());
+    }
+    return acc;
+}
+
+double evaluateNetwork(const World& world, const Network& net, const EvaluationParams& e,
+                       const std::vector<Pose>& starts, std::uint64_t seed) {
+    if (starts.empty())
+        return 0.0;
+    double sum = 0.0;
+    for (std::size_t t = 0; t < starts.size(); ++t) {
+        const SimulationParams params = evaluationSimulationParams(e, Rng::derive(seed, t));
+        sum += runTrial(world, net, params, starts[t], e.steps).scaledValue(e.k);
+    }
+    return sum / static_cast<double>(starts.size());
+}
+
+Pose randomClearPose(const World& world, double radius, double margin, Rng& rng) {
+    const double r = radius + margin;
+    if (world.width <= 2 * r || world.height <= 2 * r)
+        return world.robotStart;
+    std::vector<OrientedRect> rects;
+    rects.reserve(world.objects.size());
+    for (const WorldObject& o : world.objects) rects.emplace_back(o);
+    for (int attempt = 0; attempt < 1000; ++attempt) {
+        const double x = rng.uniform(r, world.width - r);
+        const double y = rng.uniform(r, world.height - r);
+        const double theta = rng.uniform(-kPi, kPi);
+        bool clear = true;
+        for (const OrientedRect& rect : rects) clear = clear && rect.distanceTo(x, y) > r;
+        if (clear)
+            return {x, y, theta};
+    }
+    return world.robotStart;
+}
+
+std::vector<Pose> startPosesFor(const World& world, const EvaluationParams& e, Rng& rng) {
+    std::vector<Pose> poses;
+    poses.reserve(static_cast<std::size_t>(e.trials));
+    const double radius = KheperaParams{}.radius;
+    for (int t = 0; t < e.trials; ++t) {
+        poses.push_back(e.startPoses == StartPoses::Random
+                            ? randomClearPose(world, radius, 0.02, rng)
+                            : world.robotStart);
+    }
+    return poses;
+}
+
+}  // namespace arbib

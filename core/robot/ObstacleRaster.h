@@ -1,0 +1,52 @@
+#pragma once
+// A packed bit raster of a world's obstacles at Michel's resolution (2 mm per pixel), used by the
+// Michel 1996 IR model. Pixel (i, j) covers x in [i p, (i+1) p), y in [j p, (j+1) p) with
+// p = pixelSize; it is set when its centre lies inside an obstacle rectangle (an obstacle smaller
+// than a pixel still sets the pixel holding its centre). Points outside the arena read as
+// obstacle when the world's border is solid, as free otherwise. Immutable after build().
+#include <cstdint>
+#include <vector>
+
+#include "world/World.h"
+
+namespace arbib {
+
+class ObstacleRaster {
+public:
+    static constexpr double kMichelPixel = 0.002;  ///< m
+
+    ObstacleRaster() = default;
+    explicit ObstacleRaster(const World& world, double pixelSize = kMichelPixel) {
+        build(world, pixelSize);
+    }
+    void build(const World& world, double pixelSize = kMichelPixel);
+
+    /// True when the point (world frame, m) is in an obstacle (or outside a solid border).
+    bool occupied(double x, double y) const {
+        const double fx = x * invPixel_, fy = y * invPixel_;
+        if (!(fx >= 0.0 && fy >= 0.0 && fx < cols_ && fy < rows_))
+            return outsideIsSolid_;
+        return pixel(static_cast<int>(fx), static_cast<int>(fy));
+    }
+    bool pixel(int col, int row) const {
+        const std::uint64_t w = bits_[static_cast<std::size_t>(row) * wordsPerRow_ + (col >> 6)];
+        return (w >> (col & 63)) & 1u;
+    }
+    int columns() const { return cols_; }
+    int rows() const { return rows_; }
+    double pixelSize() const { return pixel_; }
+
+private:
+    void set(int col, int row) {
+        bits_[static_cast<std::size_t>(row) * wordsPerRow_ + (col >> 6)] |= std::uint64_t{1}
+                                                                            << (col & 63);
+    }
+
+    std::vector<std::uint64_t> bits_;
+    int cols_ = 0, rows_ = 0;
+    std::size_t wordsPerRow_ = 0;
+    double pixel_ = kMichelPixel, invPixel_ = 1.0 / kMichelPixel;
+    bool outsideIsSolid_ = true;
+};
+
+}  // namespace arbib

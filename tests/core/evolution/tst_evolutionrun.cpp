@@ -1,0 +1,245 @@
+// Whole evolutionary runs: determinism across thread counts, resume after an interruption,
+// the output directory policy, and that selection actually improves fitness.
+#include <QDir>
+#include <QFile>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include "evolution/EvolutionJob.h"
+#include "evolution/EvolutionRun.h"
+#include "evolution/Fitness.h"
+#include "util/InputError.h"
+#include "world/BuiltinWorlds.h"
+
+using namespace arbib;
+
+class TestEvolutionRun : public QObject {
+    Q_OBJECT
+private slots:
+    void sameResultForOneAndTwoThreads();
+    void checkpointRoundTrip();
+    void resumeEqualsUninterruptedRun_data();
+    void resumeEqualsUninterruptedRun();
+    void existingDirectoryIsRefused();
+    void smallEvolutionImprovesFitness();
+};
+
+namespace {
+
+EvolutionConfig smallConfig() {
+    EvolutionConfig c;
+    c.populationSize = 12;
+    c.generations = 5;
+    c.runs = 1;
+    c.seed = 2024;
+    c.evaluation.steps = 150;
+    c.evaluation.trials = 2;
+    return c;
+}
+
+QByteArray readFile(const QString& path) {
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+/// stats.csv without the wall-time column (the one figure that is not reproducible).
+QByteArray statsWithoutWallTime(const QString& path) {
+    QByteArray out;
+    for (const QByteArray& line : readFile(path).split('\n')) {
+        if (line.startsWith('#') || line.isEmpty()) {
+            out += line + '\n';
+        } else {
+            out += line.left(line.lastIndexOf(',')) + '\n';
+        }
+    }
+    return out;
+}
+
+/// Every file of the job, stats.csv without wall time, keyed by relative path.
+QMap<QString, QByteArray> jobFiles(const QString& dir) {
+    QMap<QString, QByteArray> files;
+    QDir root(dir);
+    const QStringList runs = root.entryList({QStringLiteral("run-*")}, QDir::Dirs);
+    files.insert(QStringLiteral("config.json"),
+                 readFile(root.filePath(QStringLiteral("config.json"))));
+    for (const QString& r : runs) {
+        QDir rd(root.filePath(r));
+        for (const QString& f : rd.entryList(QDir::Files)) {
+            const QString path = rd.filePath(f);
+            files.insert(r + QLatin1Char('/') + f, f == QLatin1String("stats.csv")
+                                                       ? statsWithoutWallTime(path)
+                                                       : readFile(path));
+        }
+    }
+    return files;
+}
+
+}  // namespace
+
+void TestEvolutionRun::sameResultForOneAndTwoThreads() {
+    const World world = builtinWorld(QStringLiteral("arena"));
+    QTemporaryDir one, two;
+    EvolutionJobOptions o1{one.path(), 1, false, true};
+    EvolutionJobOptions o2{two.path(), 2, false, true};
+    EvolutionConfig c = smallConfig();
+    c.runs = 2;
+    c.generations = 3;
+    QVERIFY(runEvolutionJob(c, world, o1) == JobOutcome::Finished);
+    QVERIFY(runEvolutionJob(c, world, o2) == JobOutcome::Finished);
+    const auto a = jobFiles(one.path()), b = jobFiles(two.path());
+    QCOMPARE(a.keys(), b.keys());
+    QVERIFY(a.contains(QStringLiteral("run-01/best-gen-002.json")));
+    for (const QString& k : a.keys()) QVERIFY2(a[k] == b[k], qPrintable(k));
+    // The statistics file: preamble, header, one row per generation.
+    const QList<QByteArray> lines =
+        readFile(one.filePath(QStringLiteral("run-00/stats.csv"))).split('\n');
+    QVERIFY(lines[0].startsWith('#'));
+    QVERIFY(lines[1].contains("config_hash=" + configHashString(c).toLatin1()));
+    QCOMPARE(QString::fromLatin1(lines[2]), statsCsvHeader());
+    QVERIFY(lines[5].startsWith("2,"));
+}
+
+void TestEvolutionRun::checkpointRoundTrip() {
+    const World world = builtinWorld(QStringLiteral("arena"));
+    EvolutionConfig c = smallConfig();
+    c.generations = 2;
+    EvolutionRun run(c, world, 0);
+    QVERIFY(run.runGeneration());
+    const EvolutionCheckpoint cp = run.checkpoint();
+    const QByteArray bytes = checkpointToJson(cp);
+    const EvolutionCheckpoint back = parseCheckpoint(bytes, QStringLiteral("cp.json"));
+    QVERIFY(back.config == cp.config);
+    QCOMPARE(back.generation, 0);
+    QCOMPARE(back.scores, cp.scores);
+    QCOMPARE(back.bestSoFar, cp.bestSoFar);
+    QCOMPARE(back.population.size(), cp.population.size());
+    for (std::size_t i = 0; i < cp.population.size(); ++i)
+        QVERIFY(back.population[i] == cp.population[i]);
+    QCOMPARE(checkpointToJson(back), bytes);
+
+    // Continuing from the parsed checkpoint equals continuing the original.
+    EvolutionRun resumed(back, world);
+    QVERIFY(run.runGeneration());
+    QVERIFY(resumed.runGeneration());
+    QVERIFY(run.lastStats() == resumed.lastStats());
+    QCOMPARE(checkpointToJson(run.checkpoint()), checkpointToJson(resumed.checkpoint()));
+
+    try {
+        parseCheckpoint(bytes.left(bytes.size() / 2), QStringLiteral("cut.json"));
+        QFAIL("a truncated checkpoint was accepted");
+    } catch (const InputError& e) {
+        QVERIFY(e.message().startsWith(QStringLiteral("cut.json")));
+    }
+}
+
+void TestEvolutionRun::resumeEqualsUninterruptedRun_data() {
+    QTest::addColumn<int>("stopAfterRun");
+    QTest::addColumn<int>("stopAfterGeneration");
+    QTest::addColumn<bool>("orphanRow");  // a row written after the last checkpoint (kill -9)
+    QTest::newRow("first run, generation 1") << 0 << 1 << false;
+    QTest::newRow("second run, generation 0, row after checkpoint") << 1 << 0 << true;
+    QTest::newRow("first run, generation 3") << 0 << 3 << true;
+}
+
+void TestEvolutionRun::resumeEqualsUninterruptedRun() {
+    QFETCH(int, stopAfterRun);
+    QFETCH(int, stopAfterGeneration);
+    QFETCH(bool, orphanRow);
+    const World world = builtinWorld(QStringLiteral("arena"));
+    EvolutionConfig c = smallConfig();
+    c.runs = 2;
+    QTemporaryDir whole, parts;
+    QVERIFY(runEvolutionJob(c, world, {whole.path(), 2, false, false}) == JobOutcome::Finished);
+
+    std::atomic<bool> cancel{false};
+    const auto stopper = [&](const EvolutionProgress& p) {
+        if (p.run == stopAfterRun && p.stats.generation == stopAfterGeneration)
+            cancel = true;
+    };
+    QVERIFY(runEvolutionJob(c, world, {parts.path(), 2, false, false}, &cancel, stopper) ==
+            JobOutcome::Cancelled);
+    const QString stats = runDirectory(parts.path(), stopAfterRun) + QStringLiteral("/stats.csv");
+    if (orphanRow) {
+        QFile f(stats);
+        QVERIFY(f.open(QIODevice::Append));
+        f.write(QByteArray::number(stopAfterGeneration + 1) + ",999,1,1,1,1,0,1,4,0,0,0.1\n");
+    }
+    cancel = false;
+    QVERIFY(runEvolutionJob(c, world, {parts.path(), 1, true, false}, &cancel) ==
+            JobOutcome::Finished);
+    const auto a = jobFiles(whole.path()), b = jobFiles(parts.path());
+    QCOMPARE(a.keys(), b.keys());
+    for (const QString& k : a.keys()) QVERIFY2(a[k] == b[k], qPrintable(k));
+}
+
+void TestEvolutionRun::existingDirectoryIsRefused() {
+    const World world = builtinWorld(QStringLiteral("arena"));
+    EvolutionConfig c = smallConfig();
+    c.generations = 1;
+    c.populationSize = 4;
+    c.evaluation.steps = 20;
+    QTemporaryDir dir;
+    QVERIFY(runEvolutionJob(c, world, {dir.path(), 1, false, false}) == JobOutcome::Finished);
+    QVERIFY_THROWS_EXCEPTION(InputError, runEvolutionJob(c, world, {dir.path(), 1, false, false}));
+    EvolutionConfig other = c;
+    other.seed = 5;
+    QVERIFY_THROWS_EXCEPTION(InputError,
+                             runEvolutionJob(other, world, {dir.path(), 1, true, false}));
+    // Resuming a finished job does nothing and succeeds; --force starts again.
+    QVERIFY(runEvolutionJob(c, world, {dir.path(), 1, true, false}) == JobOutcome::Finished);
+    QVERIFY(runEvolutionJob(other, world, {dir.path(), 1, false, true}) == JobOutcome::Finished);
+    QCOMPARE(readEvolutionConfigFile(dir.filePath(QStringLiteral("config.json"))).seed,
+             std::uint64_t(5));
+}
+
+void TestEvolutionRun::smallEvolutionImprovesFitness() {
+    const World world = builtinWorld(QStringLiteral("arena"));
+    EvolutionConfig c;
+    c.populationSize = 20;
+    c.generations = 10;
+    c.seed = 1;
+    c.evaluation.steps = 300;
+    c.evaluation.trials = 2;
+    EvolutionRun run(c, world, 0);
+    std::vector<GenerationStats> history;
+    std::vector<Network> initial;
+    while (!run.finished()) {
+        QVERIFY(run.runGeneration());
+        if (initial.empty())
+            initial = run.population();
+        history.push_back(run.lastStats());
+        QCOMPARE(static_cast<int>(run.population().size()), c.populationSize);
+    }
+    QCOMPARE(history.size(), std::size_t(10));
+    QCOMPARE(history.back().evaluations, std::int64_t(200));
+    QVERIFY(history.back().bestSoFar > history.front().best);
+
+    // Generations see different start poses and noise, so their statistics are not directly
+    // comparable. Re-evaluate the initial and the final population under the same fixed
+    // conditions (8 poses, the same seeds): selection must have raised both the best and
+    // the mean. (Seeds 1-8 tried: the mean rose by 0.6-1.5 in every one; the best rose in
+    // 7 of 8, seed 7 losing a lucky initial individual to evaluation noise.)
+    EvaluationParams fixed = c.evaluation;
+    fixed.trials = 8;
+    Rng poseRng(99);
+    const std::vector<Pose> starts = startPosesFor(world, fixed, poseRng);
+    auto score = [&](const std::vector<Network>& pop, double& best, double& mean) {
+        best = -1e300;
+        mean = 0.0;
+        for (std::size_t i = 0; i < pop.size(); ++i) {
+            const double a = evaluateNetwork(world, pop[i], fixed, starts, 1000 + i);
+            best = std::max(best, a);
+            mean += a / static_cast<double>(pop.size());
+        }
+    };
+    double best0 = 0, mean0 = 0, best9 = 0, mean9 = 0;
+    score(initial, best0, mean0);
+    score(run.population(), best9, mean9);
+    qInfo("fixed conditions: initial best %.3f mean %.3f, final best %.3f mean %.3f", best0, mean0,
+          best9, mean9);
+    QVERIFY(best9 > best0);
+    QVERIFY(mean9 > mean0 + 0.25);
+}
+
+QTEST_GUILESS_MAIN(TestEvolutionRun)
+#include "tst_evolutionrun.moc"

@@ -1,0 +1,143 @@
+// The evaluation of French & Damper 2001, section 2.3: accumulators and the scaled value a_j.
+#include <QTest>
+#include <cmath>
+
+#include "evolution/Fitness.h"
+#include "evolution/GenomeOperators.h"
+#include "world/BuiltinWorlds.h"
+#include "world/RectGeometry.h"
+
+using namespace arbib;
+
+class TestFitness : public QObject {
+    Q_OBJECT
+private slots:
+    void handMadeAccumulator();
+    void emptyAccumulatorIsZero();
+    void handMadeNetworkMatchesHandComputation();
+    void trialsAreAveraged();
+    void randomStartPosesAreClear();
+};
+
+void TestFitness::handMadeAccumulator() {
+    Accumulator acc;
+    SensorFrame a, b;
+    for (int i = 0; i < 8; ++i) {
+        a.ir[static_cast<std::size_t>(i)] = 100.0 * i;  // 0, 100, ..., 700
+        b.ir[static_cast<std::size_t>(i)] = 10.0;
+        a.light[static_cast<std::size_t>(i)] = 500.0;
+        b.light[static_cast<std::size_t>(i)] = 50.0 + i;  // 50..57
+    }
+    acc.add(a, {1, 0, 2, 1});
+    acc.add(b, {3, 1, 0, 0});
+    QCOMPARE(acc.steps, std::int64_t(2));
+    std::array<double, 20> k{};
+    for (int i = 0; i < 8; ++i) k[static_cast<std::size_t>(i)] = -0.01 * (i + 1);
+    k[8] = 0.5;     // light sensor 0 only
+    k[15] = -0.25;  // light sensor 7 only
+    k[16] = 2.0;
+    k[17] = -1.0;
+    k[18] = 3.0;
+    k[19] = -0.5;
+    // By hand: R_i = 100 i + 10; S_IR = -0.01 sum (i+1)(100 i + 10)
+    //   = -0.01 (100 * 140 + 110 * 28 + 10 * 8) = -171.6.
+    // L_0 = 550, L_7 = 557: S_light = 275 - 139.25 = 135.75.
+    // M_lf = 4, M_lr = 1, M_rf = 2, M_rr = 1: M_l = 8 - 1 = 7, M_r = 6 - 0.5 = 5.5.
+    // a = (-171.6 + 135.75 + 7 + 5.5) / 2 = -11.675.
+    QCOMPARE(acc.ir[3], 310.0);
+    QCOMPARE(acc.motor[0], 4.0);
+    QVERIFY(std::abs(acc.scaledValue(k) - -11.675) < 1e-12);
+}
+
+void TestFitness::emptyAccumulatorIsZero() {
+    QCOMPARE(Accumulator{}.scaledValue(obstacleAvoidanceCoefficients()), 0.0);
+}
+
+void TestFitness::handMadeNetworkMatchesHandComputation() {
+    // An inverse-mode IR sensor (position 2) exciting the left forward motor, a direct-mode
+    // one (position 3) exciting the right reverse motor.
+    Network net = motorOnlyNetwork();
+    Neuron s;
+    s.kind = NeuronKind::Sensory;
+    s.sensor = SensorType::Ir;
+    s.mode = SensorMode::Inverse;
+    s.sensorPosition = 2;
+    const int inv = net.addNeuron(s);
+    s.mode = SensorMode::Direct;
+    s.sensorPosition = 3;
+    const int dir = net.addNeuron(s);
+    net.addSynapse({0, inv, motorNeuronId(MotorRole::LeftForward), std::nullopt, 25.0, 1});
+    net.addSynapse({0, dir, motorNeuronId(MotorRole::RightReverse), std::nullopt, 25.0, 1});
+
+    const World world = builtinWorld(QStringLiteral("arena"));
+    EvaluationParams e;
+    e.steps = 300;
+    e.trials = 1;
+    const std::uint64_t seed = 1234;
+    const Pose start = world.robotStart;
+    const double a = evaluateNetwork(world, net, e, {start}, seed);
+
+    // The same trial stepped by hand, the accumulators summed and the paper's formula applied.
+    Simulation sim(world, net, evaluationSimulationParams(e, Rng::derive(seed, 0)));
+    sim.setPose(start);
+    double r[8] = {}, l[8] = {}, mlf = 0, mlr = 0, mrf = 0, mrr = 0;
+    for (int t = 0; t < e.steps; ++t) {
+        sim.step();
+        for (int i = 0; i < 8; ++i) {
+            r[i] += sim.lastRecord().sensors.ir[static_cast<std::size_t>(i)];
+            l[i] += sim.lastRecord().sensors.light[static_cast<std::size_t>(i)];
+        }
+        mlf += sim.lastMotorSpikes()[0];
+        mlr += sim.lastMotorSpikes()[1];
+        mrf += sim.lastMotorSpikes()[2];
+        mrr += sim.lastMotorSpikes()[3];
+    }
+    const auto& k = e.k;
+    double sIr = 0, sLight = 0;
+    for (int i = 0; i < 8; ++i) {
+        sIr += k[static_cast<std::size_t>(i)] * r[i];
+        sLight += k[static_cast<std::size_t>(i) + 8] * l[i];
+    }
+    const double byHand =
+        (sIr + sLight + k[16] * mlf + k[17] * mlr + k[18] * mrf + k[19] * mrr) / e.steps;
+    QVERIFY(mlf > 0);  // the inverse sensor sees open space at the start and drives forward
+    QCOMPARE(a, byHand);
+}
+
+void TestFitness::trialsAreAveraged() {
+    Network net = motorOnlyNetwork();
+    const GenomeOperators ops;
+    Rng g(4);
+    for (int i = 0; i < 6; ++i) ops.addSensorTo(net, g);
+    const World world = builtinWorld(QStringLiteral("arena"));
+    EvaluationParams e;
+    e.steps = 100;
+    e.trials = 2;
+    Rng poses(5);
+    const auto starts = startPosesFor(world, e, poses);
+    QCOMPARE(starts.size(), std::size_t(2));
+    const double both = evaluateNetwork(world, net, e, starts, 77);
+    const auto trial = [&](std::size_t t) {
+        return runTrial(world, net, evaluationSimulationParams(e, Rng::derive(77, t)), starts[t],
+                        e.steps)
+            .scaledValue(e.k);
+    };
+    QCOMPARE(both, (trial(0) + trial(1)) / 2.0);
+}
+
+void TestFitness::randomStartPosesAreClear() {
+    const World world = builtinWorld(QStringLiteral("arena"));
+    Rng rng(21);
+    const double radius = KheperaParams{}.radius;
+    for (int i = 0; i < 1000; ++i) {
+        const Pose p = randomClearPose(world, radius, 0.02, rng);
+        QVERIFY(p.x > radius && p.x < world.width - radius);
+        QVERIFY(p.y > radius && p.y < world.height - radius);
+        for (const WorldObject& o : world.objects) {
+            QVERIFY(OrientedRect(o).distanceTo(p.x, p.y) > radius);
+        }
+    }
+}
+
+QTEST_GUILESS_MAIN(TestFitness)
+#include "tst_fitness.moc"

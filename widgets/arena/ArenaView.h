@@ -1,0 +1,99 @@
+#pragma once
+#include <QPolygonF>
+#include <QTransform>
+#include <QWidget>
+#include <vector>
+
+#include "arena/ArenaSnapshot.h"
+#include "world/World.h"
+
+namespace arbib {
+
+/// The arena seen from above: obstacles drawn by kind (walls grey, bricks red-brown, lamps
+/// yellow and glowing when on, corks tan), the robot's trail, and the robot itself (a disc with
+/// a heading mark, its 8 IR rays coloured by value, and the IR and light values as labels).
+///
+/// A QWidget with its own paintEvent rather than a QGraphicsView: the scene is a few dozen
+/// shapes, almost all of which change every frame (the robot, its rays and labels, the trail),
+/// so a scene graph would only add per-frame item bookkeeping and a second copy of the state.
+/// Painting from one value snapshot keeps the view strictly read-only, and one QTransform
+/// holds the whole world -> view mapping, including the y flip (world y up, screen y down).
+///
+/// Interaction: the mouse wheel zooms about the cursor, dragging with the left button pans;
+/// while the user has not zoomed or panned the view fits the arena to the widget on every
+/// resize (fitToWindow() returns to that mode).
+class ArenaView : public QWidget {
+    Q_OBJECT
+public:
+    explicit ArenaView(QWidget* parent = nullptr);
+
+    /// The obstacles to draw; cached as polygons here, once per world.
+    void setWorld(const World& world);
+    /// The robot state to draw next; schedules a repaint.
+    void setSnapshot(const ArenaSnapshot& snapshot);
+    const ArenaSnapshot& snapshot() const { return snapshot_; }
+
+    /// World (m) -> widget pixels and back, through the one view transform.
+    QPointF mapToView(const QPointF& world) const;
+    QPointF mapToWorld(const QPointF& view) const;
+    /// Pixels per metre at the current zoom.
+    double pixelsPerMetre() const { return scale_; }
+
+    /// The fill colour of the robot's body (tests look for it).
+    static QColor robotColor();
+
+    QSize sizeHint() const override { return {640, 640}; }
+    QSize minimumSizeHint() const override { return {200, 200}; }
+
+public slots:
+    /// Fit the arena to the widget and keep fitting it on resize.
+    void fitToWindow();
+    /// Multiplies the zoom by `factor` about the widget point `anchor` (it stays put).
+    void zoomBy(double factor, const QPointF& anchor);
+    void setSensorLabelsVisible(bool on);
+    void setTrailVisible(bool on);
+
+protected:
+    void paintEvent(QPaintEvent* event) override;
+    void resizeEvent(QResizeEvent* event) override;
+    void wheelEvent(QWheelEvent* event) override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+    void mouseDoubleClickEvent(QMouseEvent* event) override;
+
+private:
+    struct Obstacle {
+        ObjectKind kind;
+        bool lampOn;
+        QPointF centre;
+        QPolygonF outline;  ///< corners in the world frame (m)
+    };
+
+    void updateTransform();
+    void paintFloor(QPainter& p) const;
+    void paintLampGlow(QPainter& p) const;
+    void paintObstacles(QPainter& p) const;
+    void paintTrail(QPainter& p) const;
+    void paintRobot(QPainter& p) const;
+    void paintSensorLabels(QPainter& p) const;
+
+    double worldWidth_ = 1.0;
+    double worldHeight_ = 1.0;
+    std::vector<Obstacle> obstacles_;
+    ArenaSnapshot snapshot_;
+    double robotRadius_ = 0.0275;
+
+    bool fitMode_ = true;
+    double scale_ = 100.0;  ///< pixels per metre
+    QPointF offset_;        ///< view position of the world point (0, height)
+    QTransform worldToView_;
+    QTransform viewToWorld_;
+
+    bool dragging_ = false;
+    QPointF dragLast_;
+    bool showLabels_ = true;
+    bool showTrail_ = true;
+};
+
+}  // namespace arbib

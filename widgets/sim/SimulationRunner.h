@@ -1,0 +1,69 @@
+#pragma once
+#include <QElapsedTimer>
+#include <QList>
+#include <QObject>
+#include <QPointF>
+#include <QTimer>
+#include <memory>
+
+#include "arena/ArenaSnapshot.h"
+#include "sim/Simulation.h"
+
+namespace arbib {
+
+/// Drives one Simulation live on the GUI thread: a QTimer steps it in real time times a speed
+/// factor, or as fast as possible (as many steps as fit in a ~10 ms budget per tick, so the
+/// window stays responsive). After stepping it publishes an ArenaSnapshot, at most ~30 times a
+/// second while running and at once after a single step, a reset or a change of world or
+/// network. The snapshot, not the Simulation, is what views read. It also keeps the trail.
+/// One step costs microseconds, which is why a worker thread is not needed here.
+class SimulationRunner : public QObject {
+    Q_OBJECT
+public:
+    /// Speed factor meaning "as fast as possible".
+    static constexpr double kAsFastAsPossible = 0.0;
+
+    SimulationRunner(const World& world, const Network& network,
+                     const SimulationParams& params = {}, QObject* parent = nullptr);
+    ~SimulationRunner() override;
+
+    const Simulation& simulation() const { return *sim_; }
+    bool isRunning() const { return timer_.isActive(); }
+    /// Simulated seconds per wall-clock second; kAsFastAsPossible (or <= 0) for no limit.
+    double speed() const { return speed_; }
+    /// The state as of now (builds a fresh snapshot).
+    ArenaSnapshot snapshot() const;
+
+public slots:
+    void setRunning(bool running);
+    void setSpeed(double factor);
+    /// One control step, published at once. Pauses a running simulation first.
+    void stepOnce();
+    /// Robot to the world's start pose, network at rest, counters and trail cleared.
+    void reset();
+    /// Replaces the network; the robot keeps its pose and the run goes on.
+    void setNetwork(const Network& network);
+    /// Replaces the world and resets (the robot goes to the new world's start pose).
+    void setWorld(const World& world);
+
+signals:
+    void snapshotReady(const arbib::ArenaSnapshot& snapshot);
+    void runningChanged(bool running);
+    void worldChanged(const arbib::World& world);
+
+private:
+    void tick();
+    void advance();  ///< one step plus trail bookkeeping
+    void publish();
+    void restartClock();
+
+    std::unique_ptr<Simulation> sim_;
+    QTimer timer_;
+    QElapsedTimer wallClock_;  ///< since the last (re)start at the current speed
+    std::int64_t stepsAtStart_ = 0;
+    QElapsedTimer publishClock_;
+    double speed_ = 1.0;
+    QList<QPointF> trail_;
+};
+
+}  // namespace arbib
