@@ -1,0 +1,1 @@
+target_sources(arbib-core PRIVATE)
