@@ -12,11 +12,15 @@ namespace arbib::cli {
 int classifyCommand(const QStringList& args) {
     return guarded([&] {
         QCommandLineParser p;
-        p.setApplicationDescription(QStringLiteral("Name the behaviour in a trace (docs/behaviour.md)."));
+        p.setApplicationDescription(
+            QStringLiteral("Name the behaviour in a trace (docs/behaviour.md)."));
         p.addHelpOption();
         p.addOptions({
-            {QStringLiteral("trace"), QStringLiteral("Trace CSV written by 'arbib run --trace'."), QStringLiteral("FILE")},
-            {QStringLiteral("world"), QStringLiteral("World the trace was recorded in (default arena)."), QStringLiteral("NAME|FILE")},
+            {QStringLiteral("trace"), QStringLiteral("Trace CSV written by 'arbib run --trace'."),
+             QStringLiteral("FILE")},
+            {QStringLiteral("world"),
+             QStringLiteral("World the trace was recorded in (default arena)."),
+             QStringLiteral("NAME|FILE")},
             {QStringLiteral("json"), QStringLiteral("Print the result as one JSON object.")},
         });
         parseOrThrow(p, QStringLiteral("classify"), args);
@@ -25,18 +29,30 @@ int classifyCommand(const QStringList& args) {
             return kExitOk;
         }
         const TraceData trace = readTraceFile(requiredOption(p, QStringLiteral("trace")));
-        const World world = loadWorld(p.isSet(QStringLiteral("world")) ? p.value(QStringLiteral("world")) : QStringLiteral("arena"));
+        const World world =
+            loadWorld(p.isSet(QStringLiteral("world")) ? p.value(QStringLiteral("world"))
+                                                       : QStringLiteral("arena"));
         const BehaviourReport r = classifyBehaviour(trace.rows, world);
         const BehaviourMeasures& m = r.measures;
         if (p.isSet(QStringLiteral("json"))) {
-            out(QStringLiteral("{\"behaviour\": \"%1\", \"reason\": \"%2\", \"duration_s\": %3, \"path_length_m\": %4, "
-                               "\"mean_speed_mps\": %5, \"extent_m\": %6, \"near_wall_fraction\": %7, \"along_wall_m\": %8, "
-                               "\"coverage\": %9, \"total_turn_rad\": %10, \"collision_fraction\": %11, "
-                               "\"final_lamp_distance_m\": %12}")
+            out(QStringLiteral(
+                    "{\"behaviour\": \"%1\", \"reason\": \"%2\", \"duration_s\": %3, "
+                    "\"path_length_m\": %4, "
+                    "\"mean_speed_mps\": %5, \"extent_m\": %6, \"near_wall_fraction\": %7, "
+                    "\"along_wall_m\": %8, "
+                    "\"coverage\": %9, \"total_turn_rad\": %10, \"collision_fraction\": %11, "
+                    "\"final_lamp_distance_m\": %12}")
                     .arg(toString(r.behaviour), r.reason)
-                    .arg(m.durationS).arg(m.pathLengthM).arg(m.meanSpeedMps).arg(m.extentM)
-                    .arg(m.nearWallFraction).arg(m.alongWallM).arg(m.coverage).arg(m.totalTurnRad)
-                    .arg(m.collisionFraction).arg(m.hasLamps ? m.finalLampDistanceM : -1.0));
+                    .arg(m.durationS)
+                    .arg(m.pathLengthM)
+                    .arg(m.meanSpeedMps)
+                    .arg(m.extentM)
+                    .arg(m.nearWallFraction)
+                    .arg(m.alongWallM)
+                    .arg(m.coverage)
+                    .arg(m.totalTurnRad)
+                    .arg(m.collisionFraction)
+                    .arg(m.hasLamps ? m.finalLampDistanceM : -1.0));
             return kExitOk;
         }
         out(QStringLiteral("behaviour: %1").arg(toString(r.behaviour)));

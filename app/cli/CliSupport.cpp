@@ -27,14 +27,16 @@ void parseOrThrow(QCommandLineParser& parser, const QString& command, const QStr
         throw InputError(QStringLiteral("arbib ") + command, parser.errorText());
     }
     if (!parser.positionalArguments().isEmpty()) {
-        throw InputError(QStringLiteral("arbib ") + command,
-                         QStringLiteral("unexpected argument '%1'").arg(parser.positionalArguments().first()));
+        throw InputError(
+            QStringLiteral("arbib ") + command,
+            QStringLiteral("unexpected argument '%1'").arg(parser.positionalArguments().first()));
     }
 }
 
 long long intOption(const QCommandLineParser& p, const QString& name, long long min, long long max,
                     long long fallback) {
-    if (!p.isSet(name)) return fallback;
+    if (!p.isSet(name))
+        return fallback;
     bool ok = false;
     const long long v = p.value(name).toLongLong(&ok);
     if (!ok || v < min || v > max) {
@@ -49,7 +51,8 @@ long long intOption(const QCommandLineParser& p, const QString& name, long long 
 
 double doubleOption(const QCommandLineParser& p, const QString& name, double min, double max,
                     double fallback) {
-    if (!p.isSet(name)) return fallback;
+    if (!p.isSet(name))
+        return fallback;
     bool ok = false;
     const double v = p.value(name).toDouble(&ok);
     if (!ok || !std::isfinite(v) || v < min || v > max) {

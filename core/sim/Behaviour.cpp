@@ -9,11 +9,16 @@ namespace arbib {
 
 QString toString(Behaviour b) {
     switch (b) {
-        case Behaviour::WallFollowing: return QStringLiteral("wall-following");
-        case Behaviour::Circling: return QStringLiteral("circling");
-        case Behaviour::Stationary: return QStringLiteral("stationary");
-        case Behaviour::Phototaxis: return QStringLiteral("phototaxis");
-        case Behaviour::Other: break;
+        case Behaviour::WallFollowing:
+            return QStringLiteral("wall-following");
+        case Behaviour::Circling:
+            return QStringLiteral("circling");
+        case Behaviour::Stationary:
+            return QStringLiteral("stationary");
+        case Behaviour::Phototaxis:
+            return QStringLiteral("phototaxis");
+        case Behaviour::Other:
+            break;
     }
     return QStringLiteral("other");
 }
@@ -61,12 +66,14 @@ BehaviourReport classifyBehaviour(const std::vector<StepRecord>& trace, const Wo
 
     std::vector<const WorldObject*> lamps;
     for (const WorldObject& o : world.objects) {
-        if (o.kind == ObjectKind::Lamp && o.lampOn) lamps.push_back(&o);
+        if (o.kind == ObjectKind::Lamp && o.lampOn)
+            lamps.push_back(&o);
     }
     m.hasLamps = !lamps.empty();
     auto lampDistance = [&](const Pose& p) {
         double best = std::numeric_limits<double>::infinity();
-        for (const WorldObject* l : lamps) best = std::min(best, std::hypot(p.x - l->x, p.y - l->y));
+        for (const WorldObject* l : lamps)
+            best = std::min(best, std::hypot(p.x - l->x, p.y - l->y));
         return best;
     };
 
@@ -86,8 +93,10 @@ BehaviourReport classifyBehaviour(const std::vector<StepRecord>& trace, const Wo
         const int ix = std::clamp(static_cast<int>(p.x / world.width * 10), 0, 9);
         const int iy = std::clamp(static_cast<int>(p.y / world.height * 10), 0, 9);
         cells.insert(iy * 10 + ix);
-        if (trace[i].collisions > 0) ++contact;
-        if (i == 0) continue;
+        if (trace[i].collisions > 0)
+            ++contact;
+        if (i == 0)
+            continue;
         const Pose& q = trace[i - 1].pose;
         const double step = std::hypot(p.x - q.x, p.y - q.y);
         m.pathLengthM += step;
@@ -106,7 +115,8 @@ BehaviourReport classifyBehaviour(const std::vector<StepRecord>& trace, const Wo
     m.coverage = static_cast<double>(cells.size()) / 100.0;
     m.totalTurnRad = std::abs(turn);
     m.meanSpeedMps = m.durationS > 0 ? m.pathLengthM / m.durationS : 0.0;
-    m.nearWallFraction = moving ? static_cast<double>(nearMoving) / static_cast<double>(moving) : 0.0;
+    m.nearWallFraction =
+        moving ? static_cast<double>(nearMoving) / static_cast<double>(moving) : 0.0;
     m.collisionFraction = static_cast<double>(contact) / static_cast<double>(n);
     if (m.hasLamps) {
         m.startLampDistanceM = lampDistance(trace.front().pose);
@@ -126,7 +136,9 @@ BehaviourReport classifyBehaviour(const std::vector<StepRecord>& trace, const Wo
 
     if (m.pathLengthM < rules.stationaryPathM || m.extentM < rules.stationaryExtentM) {
         rep.behaviour = Behaviour::Stationary;
-        rep.reason = QStringLiteral("travelled %1 m, extent %2 m").arg(m.pathLengthM, 0, 'f', 3).arg(m.extentM, 0, 'f', 3);
+        rep.reason = QStringLiteral("travelled %1 m, extent %2 m")
+                         .arg(m.pathLengthM, 0, 'f', 3)
+                         .arg(m.extentM, 0, 'f', 3);
     } else if (m.hasLamps && m.finalLampDistanceM < rules.phototaxisDistanceM &&
                m.finalLampDistanceM < m.startLampDistanceM) {
         rep.behaviour = Behaviour::Phototaxis;

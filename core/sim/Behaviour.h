@@ -15,14 +15,15 @@ QString toString(Behaviour b);
 
 struct BehaviourMeasures {
     double durationS = 0.0;
-    double pathLengthM = 0.0;       ///< distance travelled by the centre
+    double pathLengthM = 0.0;  ///< distance travelled by the centre
     double meanSpeedMps = 0.0;
-    double extentM = 0.0;           ///< radius of gyration of the positions (m)
-    double nearWallFraction = 0.0;  ///< fraction of moving steps with an obstacle surface within kNearWallM of the body
-    double alongWallM = 0.0;        ///< path length covered while near an obstacle
-    double coverage = 0.0;          ///< fraction of the arena's 10 x 10 cells visited
-    double totalTurnRad = 0.0;      ///< |sum of heading changes|
-    double collisionFraction = 0.0; ///< fraction of steps in contact
+    double extentM = 0.0;  ///< radius of gyration of the positions (m)
+    double nearWallFraction =
+        0.0;  ///< fraction of moving steps with an obstacle surface within kNearWallM of the body
+    double alongWallM = 0.0;         ///< path length covered while near an obstacle
+    double coverage = 0.0;           ///< fraction of the arena's 10 x 10 cells visited
+    double totalTurnRad = 0.0;       ///< |sum of heading changes|
+    double collisionFraction = 0.0;  ///< fraction of steps in contact
     bool hasLamps = false;
     double startLampDistanceM = 0.0;  ///< nearest lit lamp at the start
     double finalLampDistanceM = 0.0;  ///< mean over the last quarter of the run
@@ -37,13 +38,14 @@ struct BehaviourReport {
 
 /// Thresholds of the classification rules (docs/behaviour.md).
 struct BehaviourRules {
-    double nearWallM = 0.035;         ///< gap between body and obstacle counted as "near a wall"
-    double stationaryPathM = 0.10;    ///< less travel than this: stationary
+    double nearWallM = 0.035;       ///< gap between body and obstacle counted as "near a wall"
+    double stationaryPathM = 0.10;  ///< less travel than this: stationary
     double stationaryExtentM = 0.03;
-    double phototaxisDistanceM = 0.15;  ///< ends (last quarter mean) this close to a lit lamp centre
-    double wallFraction = 0.45;       ///< of moving steps near a wall
-    double wallAlongM = 1.0;          ///< travelled near walls
-    double circlingExtentM = 0.15;    ///< radius of gyration below this while moving: circling
+    double phototaxisDistanceM =
+        0.15;                       ///< ends (last quarter mean) this close to a lit lamp centre
+    double wallFraction = 0.45;     ///< of moving steps near a wall
+    double wallAlongM = 1.0;        ///< travelled near walls
+    double circlingExtentM = 0.15;  ///< radius of gyration below this while moving: circling
     double robotRadiusM = 0.0275;
 };
 

@@ -1,8 +1,8 @@
 #include "sim/TraceIO.h"
 
 #include <QFile>
-#include <cmath>
 #include <charconv>
+#include <cmath>
 
 #include "util/InputError.h"
 
@@ -25,7 +25,8 @@ void commitAtomic(QSaveFile& f, const QString& path, const QByteArray& rest) {
         f.cancelWriting();
         throw InputError(path, QStringLiteral("write failed: %1").arg(why));
     }
-    if (!f.commit()) throw InputError(path, QStringLiteral("could not be saved: %1").arg(f.errorString()));
+    if (!f.commit())
+        throw InputError(path, QStringLiteral("could not be saved: %1").arg(f.errorString()));
 }
 
 QByteArray header() {
@@ -79,7 +80,10 @@ void TraceWriter::append(const StepRecord& r) {
     put(line);
 }
 
-void TraceWriter::finish() { commitAtomic(*file_, path_, buffer_); buffer_.clear(); }
+void TraceWriter::finish() {
+    commitAtomic(*file_, path_, buffer_);
+    buffer_.clear();
+}
 
 SpikeWriter::SpikeWriter(const QString& path, const QStringList& comments)
     : path_(path), file_(openAtomic(path)) {
@@ -100,7 +104,10 @@ void SpikeWriter::append(const std::vector<SpikeEvent>& spikes) {
     }
 }
 
-void SpikeWriter::finish() { commitAtomic(*file_, path_, buffer_); buffer_.clear(); }
+void SpikeWriter::finish() {
+    commitAtomic(*file_, path_, buffer_);
+    buffer_.clear();
+}
 
 TraceData readTraceFile(const QString& path) {
     QFile f(path);
@@ -116,7 +123,8 @@ TraceData readTraceFile(const QString& path) {
         QByteArray line = f.readLine();
         ++lineNo;
         line = line.trimmed();
-        if (line.isEmpty()) continue;
+        if (line.isEmpty())
+            continue;
         if (line.startsWith('#')) {
             data.comments << QString::fromUtf8(line.mid(1).trimmed());
             continue;
@@ -162,8 +170,10 @@ TraceData readTraceFile(const QString& path) {
         r.collisions = static_cast<int>(v[7 + 2 * kSensorCount]);
         data.rows.push_back(r);
     }
-    if (!haveHeader) throw InputError(path, QStringLiteral("no header line: not a trace file"));
-    if (data.rows.empty()) throw InputError(path, QStringLiteral("the trace has no rows"));
+    if (!haveHeader)
+        throw InputError(path, QStringLiteral("no header line: not a trace file"));
+    if (data.rows.empty())
+        throw InputError(path, QStringLiteral("the trace has no rows"));
     return data;
 }
 

@@ -10,7 +10,8 @@ namespace arbib {
 void writeFileAtomically(const QString& path, const QByteArray& data) {
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly)) {
-        throw InputError(path, QStringLiteral("cannot open for writing: %1").arg(file.errorString()));
+        throw InputError(path,
+                         QStringLiteral("cannot open for writing: %1").arg(file.errorString()));
     }
     if (file.write(data) != data.size()) {
         const QString why = file.errorString();

@@ -10,8 +10,8 @@ namespace arbib {
 class InputError : public std::runtime_error {
 public:
     InputError(const QString& source, const QString& problem)
-        : std::runtime_error((source.isEmpty() ? problem : source + QStringLiteral(": ") + problem)
-                                 .toStdString()),
+        : std::runtime_error(
+              (source.isEmpty() ? problem : source + QStringLiteral(": ") + problem).toStdString()),
           source_(source),
           problem_(problem) {}
     /// File name (or other origin, e.g. "--steps") the problem was found in.

@@ -9,20 +9,28 @@ namespace arbib {
 namespace {
 QString typeName(const QJsonValue& v) {
     switch (v.type()) {
-        case QJsonValue::Null: return QStringLiteral("null");
-        case QJsonValue::Bool: return QStringLiteral("a boolean");
-        case QJsonValue::Double: return QStringLiteral("a number");
-        case QJsonValue::String: return QStringLiteral("a string");
-        case QJsonValue::Array: return QStringLiteral("an array");
-        case QJsonValue::Object: return QStringLiteral("an object");
-        case QJsonValue::Undefined: break;
+        case QJsonValue::Null:
+            return QStringLiteral("null");
+        case QJsonValue::Bool:
+            return QStringLiteral("a boolean");
+        case QJsonValue::Double:
+            return QStringLiteral("a number");
+        case QJsonValue::String:
+            return QStringLiteral("a string");
+        case QJsonValue::Array:
+            return QStringLiteral("an array");
+        case QJsonValue::Object:
+            return QStringLiteral("an object");
+        case QJsonValue::Undefined:
+            break;
     }
     return QStringLiteral("nothing");
 }
 }  // namespace
 
 void JsonReader::fail(const QString& path, const QString& problem) const {
-    throw InputError(source_, path.isEmpty() ? problem : QStringLiteral("at %1: %2").arg(path, problem));
+    throw InputError(source_,
+                     path.isEmpty() ? problem : QStringLiteral("at %1: %2").arg(path, problem));
 }
 
 QJsonObject JsonReader::parseRoot(const QByteArray& data, const QString& format, int maxVersion) {
@@ -44,12 +52,15 @@ QJsonObject JsonReader::parseRoot(const QByteArray& data, const QString& format,
                                       .arg(col)
                                       .arg(err.errorString()));
     }
-    if (!doc.isObject()) fail(QString(), QStringLiteral("expected a JSON object at the top level"));
+    if (!doc.isObject())
+        fail(QString(), QStringLiteral("expected a JSON object at the top level"));
     const QJsonObject root = doc.object();
     const QJsonValue fmt = root.value(QStringLiteral("format"));
     if (!fmt.isString() || fmt.toString() != format) {
         fail(QStringLiteral("format"),
-             QStringLiteral("expected \"%1\", found %2").arg(format, fmt.isString() ? QLatin1Char('"') + fmt.toString() + QLatin1Char('"') : typeName(fmt)));
+             QStringLiteral("expected \"%1\", found %2")
+                 .arg(format, fmt.isString() ? QLatin1Char('"') + fmt.toString() + QLatin1Char('"')
+                                             : typeName(fmt)));
     }
     version_ = integer(root, QString(), QStringLiteral("version"), 1, 1000000);
     if (version_ > maxVersion) {
@@ -61,19 +72,23 @@ QJsonObject JsonReader::parseRoot(const QByteArray& data, const QString& format,
     return root;
 }
 
-QJsonObject JsonReader::object(const QJsonObject& obj, const QString& path, const QString& key) const {
+QJsonObject JsonReader::object(const QJsonObject& obj, const QString& path,
+                               const QString& key) const {
     const QJsonValue v = obj.value(key);
-    if (!v.isObject()) fail(join(path, key), QStringLiteral("expected an object, found %1").arg(typeName(v)));
+    if (!v.isObject())
+        fail(join(path, key), QStringLiteral("expected an object, found %1").arg(typeName(v)));
     return v.toObject();
 }
 
 QJsonArray JsonReader::array(const QJsonObject& obj, const QString& path, const QString& key,
                              int maxSize) const {
     const QJsonValue v = obj.value(key);
-    if (!v.isArray()) fail(join(path, key), QStringLiteral("expected an array, found %1").arg(typeName(v)));
+    if (!v.isArray())
+        fail(join(path, key), QStringLiteral("expected an array, found %1").arg(typeName(v)));
     const QJsonArray a = v.toArray();
     if (a.size() > maxSize) {
-        fail(join(path, key), QStringLiteral("%1 entries, more than the limit of %2").arg(a.size()).arg(maxSize));
+        fail(join(path, key),
+             QStringLiteral("%1 entries, more than the limit of %2").arg(a.size()).arg(maxSize));
     }
     return a;
 }
@@ -81,9 +96,11 @@ QJsonArray JsonReader::array(const QJsonObject& obj, const QString& path, const 
 double JsonReader::number(const QJsonObject& obj, const QString& path, const QString& key,
                           double min, double max) const {
     const QJsonValue v = obj.value(key);
-    if (!v.isDouble()) fail(join(path, key), QStringLiteral("expected a number, found %1").arg(typeName(v)));
+    if (!v.isDouble())
+        fail(join(path, key), QStringLiteral("expected a number, found %1").arg(typeName(v)));
     const double x = v.toDouble();
-    if (!std::isfinite(x)) fail(join(path, key), QStringLiteral("expected a finite number"));
+    if (!std::isfinite(x))
+        fail(join(path, key), QStringLiteral("expected a finite number"));
     if (x < min || x > max) {
         fail(join(path, key), QStringLiteral("%1 is out of range [%2, %3]")
                                   .arg(x, 0, 'g', 17)
@@ -96,19 +113,23 @@ double JsonReader::number(const QJsonObject& obj, const QString& path, const QSt
 int JsonReader::integer(const QJsonObject& obj, const QString& path, const QString& key, int min,
                         int max) const {
     const double x = number(obj, path, key, min, max);
-    if (x != std::floor(x)) fail(join(path, key), QStringLiteral("expected a whole number, found %1").arg(x, 0, 'g', 17));
+    if (x != std::floor(x))
+        fail(join(path, key),
+             QStringLiteral("expected a whole number, found %1").arg(x, 0, 'g', 17));
     return static_cast<int>(x);
 }
 
 QString JsonReader::string(const QJsonObject& obj, const QString& path, const QString& key) const {
     const QJsonValue v = obj.value(key);
-    if (!v.isString()) fail(join(path, key), QStringLiteral("expected a string, found %1").arg(typeName(v)));
+    if (!v.isString())
+        fail(join(path, key), QStringLiteral("expected a string, found %1").arg(typeName(v)));
     return v.toString();
 }
 
 bool JsonReader::boolean(const QJsonObject& obj, const QString& path, const QString& key) const {
     const QJsonValue v = obj.value(key);
-    if (!v.isBool()) fail(join(path, key), QStringLiteral("expected true or false, found %1").arg(typeName(v)));
+    if (!v.isBool())
+        fail(join(path, key), QStringLiteral("expected true or false, found %1").arg(typeName(v)));
     return v.toBool();
 }
 
@@ -135,7 +156,8 @@ bool JsonReader::boolean(const QJsonObject& obj, const QString& path, const QStr
 QJsonObject JsonReader::element(const QJsonArray& arr, const QString& path, int index) const {
     const QJsonValue v = arr.at(index);
     const QString p = QStringLiteral("%1[%2]").arg(path).arg(index);
-    if (!v.isObject()) fail(p, QStringLiteral("expected an object, found %1").arg(typeName(v)));
+    if (!v.isObject())
+        fail(p, QStringLiteral("expected an object, found %1").arg(typeName(v)));
     return v.toObject();
 }
 

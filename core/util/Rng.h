@@ -59,7 +59,8 @@ public:
     double uniform(double lo, double hi) { return lo + (hi - lo) * uniform01(); }
     /// Uniform integer in [lo, hi] (inclusive), unbiased (Lemire's method with rejection).
     int uniformInt(int lo, int hi) {
-        const std::uint64_t range = static_cast<std::uint64_t>(static_cast<std::int64_t>(hi) - lo) + 1;
+        const std::uint64_t range =
+            static_cast<std::uint64_t>(static_cast<std::int64_t>(hi) - lo) + 1;
         return lo + static_cast<int>(bounded(range));
     }
     /// Uniform integer in [0, n), n > 0.
@@ -67,7 +68,8 @@ public:
         const std::uint64_t threshold = (0 - n) % n;
         for (;;) {
             const std::uint64_t r = next();
-            if (r >= threshold) return r % n;
+            if (r >= threshold)
+                return r % n;
         }
     }
     /// True with probability p.

@@ -33,7 +33,8 @@ class TestBehaviour : public QObject {
 private slots:
     void stationary() {
         const auto rows = path(1000, [](double) { return Pose{0.5, 0.5, 0.0}; });
-        QCOMPARE(toString(classifyBehaviour(rows, square()).behaviour), toString(Behaviour::Stationary));
+        QCOMPARE(toString(classifyBehaviour(rows, square()).behaviour),
+                 toString(Behaviour::Stationary));
     }
     void circlingInTheMiddle() {
         // 8 cm radius circle, one turn every 6 s, for 60 s.
@@ -50,11 +51,14 @@ private slots:
         const double inset = 0.04, side = 1.0 - 2 * inset, perimeter = 4 * side;
         const auto rows = path(5000, [&](double t) {
             double s = std::fmod(0.05 * t, perimeter);
-            if (s < side) return Pose{inset + s, inset, 0.0};
+            if (s < side)
+                return Pose{inset + s, inset, 0.0};
             s -= side;
-            if (s < side) return Pose{1 - inset, inset + s, M_PI / 2};
+            if (s < side)
+                return Pose{1 - inset, inset + s, M_PI / 2};
             s -= side;
-            if (s < side) return Pose{1 - inset - s, 1 - inset, M_PI};
+            if (s < side)
+                return Pose{1 - inset - s, 1 - inset, M_PI};
             s -= side;
             return Pose{inset, 1 - inset - s, -M_PI / 2};
         });

@@ -11,7 +11,8 @@ using namespace arbib;
 
 namespace {
 BehaviourReport runExample(const QString& file, const QString& worldName, std::uint64_t seed) {
-    const Network net = readNetworkFile(QStringLiteral(ARBIB_SOURCE_DIR "/examples/networks/") + file);
+    const Network net =
+        readNetworkFile(QStringLiteral(ARBIB_SOURCE_DIR "/examples/networks/") + file);
     const World world = builtinWorld(worldName);
     SimulationParams p;
     p.seed = seed;
@@ -31,30 +32,39 @@ class TestExamples : public QObject {
 private slots:
     void figure2WallFollowsInArena_data() {
         QTest::addColumn<int>("seed");
-        for (int s : {1, 2, 3, 4, 5}) QTest::newRow(qPrintable(QStringLiteral("seed %1").arg(s))) << s;
+        for (int s : {1, 2, 3, 4, 5})
+            QTest::newRow(qPrintable(QStringLiteral("seed %1").arg(s))) << s;
     }
     void figure2WallFollowsInArena() {
         QFETCH(int, seed);
-        const BehaviourReport r = runExample(QStringLiteral("figure2.json"), QStringLiteral("arena"), static_cast<std::uint64_t>(seed));
-        QVERIFY2(r.behaviour == Behaviour::WallFollowing, qPrintable(toString(r.behaviour) + QStringLiteral(": ") + r.reason));
+        const BehaviourReport r =
+            runExample(QStringLiteral("figure2.json"), QStringLiteral("arena"),
+                       static_cast<std::uint64_t>(seed));
+        QVERIFY2(r.behaviour == Behaviour::WallFollowing,
+                 qPrintable(toString(r.behaviour) + QStringLiteral(": ") + r.reason));
         // It goes round the arena, not along one wall: most of the border's cells are visited.
         QVERIFY2(r.measures.coverage >= 0.30, qPrintable(QString::number(r.measures.coverage)));
         QVERIFY(r.measures.alongWallM > 5.0);
     }
     void figure6FollowsTheWallThenHeadsForTheLamps_data() {
         QTest::addColumn<int>("seed");
-        for (int s : {1, 2, 3, 4, 5}) QTest::newRow(qPrintable(QStringLiteral("seed %1").arg(s))) << s;
+        for (int s : {1, 2, 3, 4, 5})
+            QTest::newRow(qPrintable(QStringLiteral("seed %1").arg(s))) << s;
     }
     void figure6FollowsTheWallThenHeadsForTheLamps() {
         QFETCH(int, seed);
-        const BehaviourReport r = runExample(QStringLiteral("figure6.json"), QStringLiteral("lamps"), static_cast<std::uint64_t>(seed));
-        QVERIFY2(r.behaviour == Behaviour::Phototaxis, qPrintable(toString(r.behaviour) + QStringLiteral(": ") + r.reason));
+        const BehaviourReport r =
+            runExample(QStringLiteral("figure6.json"), QStringLiteral("lamps"),
+                       static_cast<std::uint64_t>(seed));
+        QVERIFY2(r.behaviour == Behaviour::Phototaxis,
+                 qPrintable(toString(r.behaviour) + QStringLiteral(": ") + r.reason));
         QVERIFY2(r.measures.alongWallM > 1.0, qPrintable(QString::number(r.measures.alongWallM)));
         QVERIFY(r.measures.startLampDistanceM > 0.5);
     }
     void figure6WithoutLightDoesNotFindTheLamps() {
         // Control: the same world with the lamps switched off; the network then only follows walls.
-        const Network net = readNetworkFile(QStringLiteral(ARBIB_SOURCE_DIR "/examples/networks/figure6.json"));
+        const Network net =
+            readNetworkFile(QStringLiteral(ARBIB_SOURCE_DIR "/examples/networks/figure6.json"));
         World world = builtinWorld(QStringLiteral("lamps"));
         for (WorldObject& o : world.objects) o.lampOn = false;
         Simulation sim(world, net);
