@@ -12,8 +12,9 @@ endif()
 
 option(ARBIB_BUILD_TESTS "Build the Qt Test suite" ON)
 option(ARBIB_WERROR "Treat compiler warnings as errors" OFF)
+option(ARBIB_FUZZ "Build the libFuzzer targets (clang) instead of the test suite" OFF)
 
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets PrintSupport Test SerialPort Concurrent LinguistTools)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets PrintSupport Svg Test SerialPort Concurrent LinguistTools)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(box2d REQUIRED)
 find_package(QCustomPlotQt6 REQUIRED)

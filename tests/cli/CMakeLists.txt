@@ -1,0 +1,4 @@
+# End-to-end tests of the `arbib` command line (they run the built executable).
+arbib_add_test(tst_badinput tst_badinput.cpp Qt6::Core)
+target_compile_definitions(tst_badinput PRIVATE ARBIB_CLI="$<TARGET_FILE:arbib>")
+add_dependencies(tst_badinput arbib)
