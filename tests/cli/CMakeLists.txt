@@ -2,3 +2,6 @@
 arbib_add_test(tst_badinput tst_badinput.cpp Qt6::Core)
 target_compile_definitions(tst_badinput PRIVATE ARBIB_CLI="$<TARGET_FILE:arbib>")
 add_dependencies(tst_badinput arbib)
+arbib_add_test(tst_crashsafety tst_crashsafety.cpp Qt6::Core)
+target_compile_definitions(tst_crashsafety PRIVATE ARBIB_CLI="$<TARGET_FILE:arbib>")
+add_dependencies(tst_crashsafety arbib)

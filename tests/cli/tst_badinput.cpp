@@ -12,14 +12,18 @@ QByteArray millionEntries(const QString& kind) {
     if (kind == QLatin1String("network")) {
         out = "{\"format\":\"arbib-network\",\"version\":1,\"synapses\":[],\"neurons\":[";
         for (int i = 1; i <= 1000000; ++i) {
-            if (i > 1) out += ',';
+            if (i > 1)
+                out += ',';
             out += "{\"id\":" + QByteArray::number(i) + ",\"kind\":\"inter\"}";
         }
     } else {
-        out = "{\"format\":\"arbib-world\",\"version\":1,\"width_m\":1,\"height_m\":1,\"objects\":[";
+        out =
+            "{\"format\":\"arbib-world\",\"version\":1,\"width_m\":1,\"height_m\":1,\"objects\":[";
         for (int i = 1; i <= 1000000; ++i) {
-            if (i > 1) out += ',';
-            out += "{\"id\":" + QByteArray::number(i) + ",\"kind\":\"cork\",\"x_m\":0.5,\"y_m\":0.5}";
+            if (i > 1)
+                out += ',';
+            out +=
+                "{\"id\":" + QByteArray::number(i) + ",\"kind\":\"cork\",\"x_m\":0.5,\"y_m\":0.5}";
         }
     }
     return out + "]}";
@@ -39,7 +43,8 @@ private slots:
         int rows = 0;
         while (!manifest.atEnd()) {
             const QString line = QString::fromUtf8(manifest.readLine()).trimmed();
-            if (line.isEmpty() || line.startsWith(QLatin1Char('#'))) continue;
+            if (line.isEmpty() || line.startsWith(QLatin1Char('#')))
+                continue;
             const QStringList f = line.split(QLatin1Char('\t'));
             QTest::newRow(qPrintable(f[1])) << f[0] << f[1] << f.value(2) << (f.size() > 3);
             ++rows;
@@ -80,14 +85,16 @@ private slots:
                  << QStringLiteral("--out") << evoDir << QStringLiteral("--quiet");
         }
         if (kind != QLatin1String("config")) {
-            args << QStringLiteral("--steps") << QStringLiteral("1") << QStringLiteral("--trace") << trace;
+            args << QStringLiteral("--steps") << QStringLiteral("1") << QStringLiteral("--trace")
+                 << trace;
         }
         QProcess p;
         p.start(QStringLiteral(ARBIB_CLI), args);
         QVERIFY(p.waitForFinished(60000));
         const QString err = QString::fromUtf8(p.readAllStandardError());
         QCOMPARE(p.exitStatus(), QProcess::NormalExit);
-        QVERIFY2(p.exitCode() == 2, qPrintable(QStringLiteral("exit %1: %2").arg(p.exitCode()).arg(err)));
+        QVERIFY2(p.exitCode() == 2,
+                 qPrintable(QStringLiteral("exit %1: %2").arg(p.exitCode()).arg(err)));
         QVERIFY2(err.contains(QFileInfo(input).fileName()), qPrintable(err));
         QVERIFY2(err.contains(fragment, Qt::CaseInsensitive), qPrintable(err));
         QVERIFY2(!err.contains(QStringLiteral("internal error")), qPrintable(err));

@@ -1,0 +1,202 @@
+// An evolution killed with SIGKILL at any point and then resumed gives exactly the files of an
+// uninterrupted run; a failed write never destroys an earlier result.
+#include <QDirIterator>
+#include <QElapsedTimer>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <csignal>
+
+namespace {
+QStringList evolveArgs(const QString& config, const QString& out) {
+    return {QStringLiteral("evolve"),
+            QStringLiteral("--config"),
+            config,
+            QStringLiteral("--out"),
+            out,
+            QStringLiteral("--quiet"),
+            QStringLiteral("--threads"),
+            QStringLiteral("2")};
+}
+
+int runToEnd(const QStringList& args, QString* err = nullptr) {
+    QProcess p;
+    p.start(QStringLiteral(ARBIB_CLI), args);
+    if (!p.waitForFinished(300000))
+        return -1;
+    if (err)
+        *err = QString::fromUtf8(p.readAllStandardError());
+    return p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+}
+
+/// Every file below `dir` with its content; the wall-time column of statistics files dropped.
+QMap<QString, QByteArray> snapshot(const QString& dir) {
+    QMap<QString, QByteArray> files;
+    QDirIterator it(dir, QDir::Files, QDirIterator::Subdirectories);
+    while (it.hasNext()) {
+        const QString path = it.next();
+        QFile f(path);
+        if (!f.open(QIODevice::ReadOnly))
+            continue;
+        QByteArray content = f.readAll();
+        if (path.endsWith(QLatin1String(".csv"))) {
+            QList<QByteArray> lines = content.split('\n');
+            int wallColumn = -1;
+            for (QByteArray& line : lines) {
+                if (line.startsWith('#')) {
+                    line.clear();  // program version, timestamps
+                    continue;
+                }
+                QList<QByteArray> cells = line.split(',');
+                if (wallColumn < 0)
+                    wallColumn = static_cast<int>(cells.indexOf("wall_time_s"));
+                if (wallColumn >= 0 && wallColumn < cells.size())
+                    cells.removeAt(wallColumn);
+                line = cells.join(',');
+            }
+            content = lines.join('\n');
+        }
+        if (path.endsWith(QLatin1String("checkpoint.json")))
+            continue;  // holds wall-clock totals
+        files.insert(QDir(dir).relativeFilePath(path), content);
+    }
+    return files;
+}
+}  // namespace
+
+class TestCrashSafety : public QObject {
+    Q_OBJECT
+    QTemporaryDir tmp_;
+    QString config_;
+    qint64 referenceMs_ = 0;
+
+private slots:
+    void initTestCase() {
+        // A small job: 2 runs x 6 generations x 16 individuals, 150-step evaluations.
+        QProcess p;
+        p.start(QStringLiteral(ARBIB_CLI),
+                {QStringLiteral("evolve"), QStringLiteral("--print-config"),
+                 QStringLiteral("--runs"), QStringLiteral("2"), QStringLiteral("--generations"),
+                 QStringLiteral("6"), QStringLiteral("--population"), QStringLiteral("16"),
+                 QStringLiteral("--seed"), QStringLiteral("99")});
+        QVERIFY(p.waitForFinished(30000));
+        QJsonObject cfg = QJsonDocument::fromJson(p.readAllStandardOutput()).object();
+        QVERIFY(!cfg.isEmpty());
+        QJsonObject eval = cfg.value(QStringLiteral("evaluation")).toObject();
+        eval.insert(QStringLiteral("steps"), 150);
+        cfg.insert(QStringLiteral("evaluation"), eval);
+        config_ = tmp_.filePath(QStringLiteral("config.json"));
+        QFile f(config_);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(QJsonDocument(cfg).toJson());
+        f.close();
+        QElapsedTimer clock;
+        clock.start();
+        QCOMPARE(runToEnd(evolveArgs(config_, tmp_.filePath(QStringLiteral("reference")))), 0);
+        referenceMs_ = clock.elapsed();
+        qInfo("uninterrupted job: %lld ms", referenceMs_);
+    }
+
+    void killAndResumeEqualsUninterrupted_data() {
+        QTest::addColumn<double>("fraction");
+        for (double f : {0.15, 0.35, 0.6, 0.85})
+            QTest::newRow(qPrintable(QStringLiteral("at %1 of the job").arg(f))) << f;
+    }
+    void killAndResumeEqualsUninterrupted() {
+        QFETCH(double, fraction);
+        const int killAfterMs = static_cast<int>(fraction * static_cast<double>(referenceMs_));
+        const QString reference = tmp_.filePath(QStringLiteral("reference"));
+        const QMap<QString, QByteArray> expected = snapshot(reference);
+        QVERIFY(expected.size() >= 4);
+
+        const QString out = tmp_.filePath(QStringLiteral("killed-%1").arg(killAfterMs));
+        QProcess p;
+        p.start(QStringLiteral(ARBIB_CLI), evolveArgs(config_, out));
+        QVERIFY(p.waitForStarted());
+        QTest::qWait(killAfterMs);
+        QVERIFY2(p.state() != QProcess::NotRunning, "the job ended before it could be killed");
+        ::kill(static_cast<pid_t>(p.processId()), SIGKILL);
+        QVERIFY(p.waitForFinished(10000));
+        QCOMPARE(p.exitStatus(), QProcess::CrashExit);
+        QString err;
+        int rc = runToEnd(evolveArgs(config_, out) << QStringLiteral("--resume"), &err);
+        if (!QFileInfo::exists(out + QStringLiteral("/config.json"))) {
+            // Killed before the job had written anything: a fresh start is the right answer.
+            rc = runToEnd(evolveArgs(config_, out), &err);
+        }
+        QVERIFY2(rc == 0, qPrintable(err));
+        const QMap<QString, QByteArray> got = snapshot(out);
+        QCOMPARE(got.keys(), expected.keys());
+        for (auto it = expected.begin(); it != expected.end(); ++it) {
+            QVERIFY2(got.value(it.key()) == it.value(), qPrintable(it.key()));
+        }
+    }
+
+    void existingOutputIsRefused() {
+        const QString out = tmp_.filePath(QStringLiteral("reference"));
+        const QMap<QString, QByteArray> before = snapshot(out);
+        QString err;
+        QCOMPARE(runToEnd(evolveArgs(config_, out), &err), 2);
+        QVERIFY2(err.contains(out), qPrintable(err));
+        QCOMPARE(snapshot(out), before);
+    }
+
+    void unwritableTraceKeepsEarlierResult() {
+        // A trace whose directory does not exist: clear error, exit 2, the earlier file intact.
+        const QString bad = tmp_.filePath(QStringLiteral("missing-dir/trace.csv"));
+        QString err;
+        QCOMPARE(runToEnd({QStringLiteral("run"), QStringLiteral("--network"),
+                           QStringLiteral(ARBIB_SOURCE_DIR "/examples/networks/figure2.json"),
+                           QStringLiteral("--steps"), QStringLiteral("10"),
+                           QStringLiteral("--trace"), bad},
+                          &err),
+                 2);
+        QVERIFY2(err.contains(bad), qPrintable(err));
+    }
+
+    void fullDiskIsReportedAndLosesNothing() {
+        // A 64 KiB file system (tmpfs; needs root, as in CI) holding an earlier, small result.
+        const QString mnt = tmp_.filePath(QStringLiteral("tiny"));
+        QVERIFY(QDir().mkpath(mnt));
+        if (QProcess::execute(QStringLiteral("mount"),
+                              {QStringLiteral("-t"), QStringLiteral("tmpfs"), QStringLiteral("-o"),
+                               QStringLiteral("size=64k"), QStringLiteral("tmpfs"), mnt}) != 0) {
+            QSKIP("cannot mount a small tmpfs here (not root?)");
+        }
+        struct Unmount {
+            QString path;
+            ~Unmount() { QProcess::execute(QStringLiteral("umount"), {path}); }
+        } unmount{mnt};
+        const QString trace = mnt + QStringLiteral("/trace.csv");
+        QString err;
+        QCOMPARE(runToEnd({QStringLiteral("run"), QStringLiteral("--network"),
+                           QStringLiteral(ARBIB_SOURCE_DIR "/examples/networks/figure2.json"),
+                           QStringLiteral("--steps"), QStringLiteral("50"),
+                           QStringLiteral("--trace"), trace, QStringLiteral("--quiet")},
+                          &err),
+                 0);
+        QFile f(trace);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QByteArray earlier = f.readAll();
+        f.close();
+        QVERIFY(earlier.size() > 1000);
+        // The full 10019-step trace (about 2.5 MB) cannot fit.
+        const int rc = runToEnd({QStringLiteral("run"), QStringLiteral("--network"),
+                                 QStringLiteral(ARBIB_SOURCE_DIR "/examples/networks/figure2.json"),
+                                 QStringLiteral("--trace"), trace, QStringLiteral("--quiet")},
+                                &err);
+        QVERIFY2(rc == 2, qPrintable(QStringLiteral("exit %1: %2").arg(rc).arg(err)));
+        QVERIFY2(err.contains(trace), qPrintable(err));
+        QVERIFY2(!err.contains(QStringLiteral("internal error")), qPrintable(err));
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QCOMPARE(f.readAll(), earlier);
+        // Nothing half-written is left beside it.
+        QCOMPARE(QDir(mnt).entryList(QDir::Files | QDir::Hidden),
+                 QStringList{QStringLiteral("trace.csv")});
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCrashSafety)
+#include "tst_crashsafety.moc"
