@@ -26,7 +26,8 @@ void checkReader(const QByteArray& input, Parse parse, Write write) {
     try {
         const auto value = parse(input);
         const QByteArray again = write(value);
-        if (!(parse(again) == value)) fail("round trip changed the value");
+        if (!(parse(again) == value))
+            fail("round trip changed the value");
     } catch (const InputError&) {
         // the expected outcome for malformed input
     }

@@ -6,9 +6,10 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     try {
-        const arbib::World w = arbib::importMichelWorld(arbib::fuzz::bytes(data, size),
-                                                        QStringLiteral("fuzz.world"));
-        if (!w.validate().empty()) arbib::fuzz::fail("imported world does not validate");
+        const arbib::World w =
+            arbib::importMichelWorld(arbib::fuzz::bytes(data, size), QStringLiteral("fuzz.world"));
+        if (!w.validate().empty())
+            arbib::fuzz::fail("imported world does not validate");
         if (!(arbib::parseWorld(arbib::worldToJson(w), QStringLiteral("again.json")) == w)) {
             arbib::fuzz::fail("imported world does not round-trip through JSON");
         }
