@@ -6,8 +6,11 @@ qt_add_executable(arbib
   cli/RunCommand.cpp
   cli/ClassifyCommand.cpp
   cli/EvolveCommand.cpp
+  cli/ReproduceCommand.cpp
+  cli/BenchCommand.cpp
+  cli/EmulateCommand.cpp cli/SignalWatcher.cpp cli/SignalWatcher.h
 )
-target_link_libraries(arbib PRIVATE arbib-core arbib-warnings)
+target_link_libraries(arbib PRIVATE arbib-core arbib-widgets arbib-warnings)
 target_compile_definitions(arbib PRIVATE ARBIB_VERSION="${PROJECT_VERSION}")
 target_include_directories(arbib PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 set_target_properties(arbib PROPERTIES AUTOMOC ON)

@@ -8,5 +8,8 @@ namespace arbib::cli {
 int runCommand(const QStringList& args);
 int classifyCommand(const QStringList& args);
 int evolveCommand(const QStringList& args);
+int reproduceCommand(const QStringList& args);
+int benchCommand(const QStringList& args);
+int emulateCommand(const QStringList& args);
 
 }  // namespace arbib::cli

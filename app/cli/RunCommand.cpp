@@ -1,9 +1,15 @@
-// arbib run: one network on the simulated Khepera in one world, with optional trace and spike logs.
+// arbib run: one network on the simulated Khepera in one world, or on a real (or emulated)
+// Khepera over a serial link, with optional trace and spike logs.
 #include <QCommandLineParser>
+#include <QEventLoop>
+#include <QTimer>
 #include <cmath>
 
 #include "cli/CliSupport.h"
 #include "cli/Commands.h"
+#include "cli/SignalWatcher.h"
+#include "khepera/ControlLoop.h"
+#include "khepera/SerialLink.h"
 #include "network/NetworkJson.h"
 #include "sim/Behaviour.h"
 #include "sim/Simulation.h"
@@ -30,12 +36,101 @@ Pose parseStart(const QString& text) {
     throw InputError(QStringLiteral("--start"),
                      QStringLiteral("expected X_M,Y_M,THETA_DEG (e.g. 0.8,0.2,90), got '%1'").arg(text));
 }
+
+/// How a serial run is set up (the options that matter for a real robot).
+struct SerialRun {
+    SerialLinkParams link;
+    ControlLoopParams loop;
+    QString calibrationName;
+    long long steps = 0;    ///< stop after this many control steps (0 = no limit)
+    double seconds = 0.0;   ///< stop after this many wall-clock seconds (0 = no limit)
+    bool quiet = false;
+};
+
+/// Drives the robot on `run.link` with `network` until the step or time limit, SIGINT/SIGTERM or
+/// a link failure; every exit path leaves the robot with D,0,0 when the link still works.
+int runOnSerial(const SerialRun& run, const Network& network, TraceWriter* trace, SpikeWriter* spikes) {
+    SerialLink link(run.link);
+    ControlLoop control(&link, network, run.loop);
+    SignalWatcher signalWatcher;
+    QEventLoop events;
+    QTimer limit;
+    limit.setSingleShot(true);
+    limit.setTimerType(Qt::PreciseTimer);
+    QTimer guard;  // if stopping ever stalls, leave anyway
+    guard.setSingleShot(true);
+    int status = kExitOk;
+    QString failure;
+    bool started = false;
+    long long spikeCount = 0;
+
+    QObject::connect(&link, &RobotLink::opened, &events, [&](const QString& version) {
+        if (!run.quiet) out(QStringLiteral("connected to %1 (%2)").arg(link.description(), version));
+        started = true;
+        control.start();
+        if (run.seconds > 0.0) limit.start(static_cast<int>(std::lround(run.seconds * 1000.0)));
+    });
+    QObject::connect(&link, &RobotLink::failed, &events, [&](LinkError, const QString& message) {
+        if (started) return;  // the control loop reports failures once it runs
+        failure = message;
+        status = kExitFailure;
+        events.quit();
+    });
+    QObject::connect(&control, &ControlLoop::stepped, &events, [&](const RobotStep& s) {
+        if (trace) trace->append(s.toStepRecord());
+        if (spikes) spikes->append(control.controller().lastSpikes());
+        spikeCount += static_cast<long long>(control.controller().lastSpikes().size());
+        if (run.steps > 0 && s.step + 1 >= run.steps) control.stop();
+    });
+    QObject::connect(&control, &ControlLoop::failed, &events, [&](LinkError, const QString& message) {
+        failure = message;
+        status = kExitFailure;
+    });
+    QObject::connect(&control, &ControlLoop::finished, &events, [&] { events.quit(); });
+    QObject::connect(&limit, &QTimer::timeout, &events, [&] { control.stop(); });
+    QObject::connect(&guard, &QTimer::timeout, &events, [&] { events.quit(); });
+    QObject::connect(&signalWatcher, &SignalWatcher::signalled, &events, [&](int) {
+        guard.start(3000);
+        if (control.isRunning()) {
+            control.stop();
+        } else if (control.state() != ControlLoop::State::Stopping) {
+            events.quit();
+        }
+    });
+
+    link.open();
+    events.exec();
+    link.close();  // D,0,0 once more, then close
+    if (trace) trace->finish();
+    if (spikes) spikes->finish();
+
+    if (signalWatcher.lastSignal() != 0) {
+        err(QStringLiteral("arbib run: stopped by signal %1; sent D,0,0").arg(signalWatcher.lastSignal()));
+        if (status == kExitOk) status = signalWatcher.exitStatus();
+    }
+    if (!failure.isEmpty()) err(QStringLiteral("arbib: ") + failure);
+    if (!run.quiet && started) {
+        const Pose& end = control.odometry().pose();
+        out(QStringLiteral("steps %1  wall %2 s  loop rate %3 Hz (control period %4 ms)  spikes %5")
+                .arg(control.stepCount())
+                .arg(control.meanRateHz() > 0 ? static_cast<double>(control.stepCount()) / control.meanRateHz() : 0.0, 0, 'f', 2)
+                .arg(control.meanRateHz(), 0, 'f', 1)
+                .arg(run.loop.controlPeriodS * 1000.0, 0, 'f', 0)
+                .arg(spikeCount));
+        out(QStringLiteral("odometry: travelled %1 m  final pose x=%2 m y=%3 m theta=%4 deg")
+                .arg(control.odometry().pathLengthM(), 0, 'f', 3).arg(end.x, 0, 'f', 3)
+                .arg(end.y, 0, 'f', 3).arg(end.theta * 180.0 / M_PI, 0, 'f', 1));
+    }
+    return status;
+}
 }  // namespace
 
 int runCommand(const QStringList& args) {
     return guarded([&] {
         QCommandLineParser p;
-        p.setApplicationDescription(QStringLiteral("Run a spiking network on the simulated Khepera."));
+        p.setApplicationDescription(QStringLiteral(
+            "Run a spiking network on the simulated Khepera, or on a real one over a serial link "
+            "(--robot serial:DEVICE)."));
         p.addHelpOption();
         p.addOptions({
             {QStringLiteral("network"), QStringLiteral("Network file (JSON)."), QStringLiteral("FILE")},
@@ -49,6 +144,12 @@ int runCommand(const QStringList& args) {
             {QStringLiteral("ir-model"), QStringLiteral("IR model: michel (default) or khepera2."), QStringLiteral("MODEL")},
             {QStringLiteral("no-noise"), QStringLiteral("Switch off sensor and motor noise.")},
             {QStringLiteral("quiet"), QStringLiteral("Print nothing on success.")},
+            {QStringLiteral("robot"), QStringLiteral("sim (default) or serial:DEVICE, a real or emulated Khepera on a serial port."), QStringLiteral("ROBOT")},
+            {QStringLiteral("baud"), QStringLiteral("Serial: 9600, 19200, 38400 (default), 57600 or 115200."), QStringLiteral("B")},
+            {QStringLiteral("calibration"), QStringLiteral("Serial: sensor calibration khepera2 (default), none, or an arbib-calibration JSON file."), QStringLiteral("NAME|FILE")},
+            {QStringLiteral("max-speed"), QStringLiteral("Serial: D speed units at full motor command, 1..127 (default 10 = 0.08 m/s)."), QStringLiteral("UNITS")},
+            {QStringLiteral("odometry-every"), QStringLiteral("Serial: read the position counters every K steps, 0 = never (default 1)."), QStringLiteral("K")},
+            {QStringLiteral("timeout"), QStringLiteral("Serial: reply timeout per attempt in ms (default 500; 3 retries)."), QStringLiteral("MS")},
         });
         parseOrThrow(p, QStringLiteral("run"), args);
         if (p.isSet(QStringLiteral("help"))) {
@@ -57,6 +158,19 @@ int runCommand(const QStringList& args) {
         }
         if (p.isSet(QStringLiteral("steps")) && p.isSet(QStringLiteral("seconds"))) {
             throw InputError(QStringLiteral("arbib run"), QStringLiteral("give --steps or --seconds, not both"));
+        }
+        const QString robot = p.isSet(QStringLiteral("robot")) ? p.value(QStringLiteral("robot")) : QStringLiteral("sim");
+        const bool serial = robot.startsWith(QLatin1String("serial:"));
+        if (!serial && robot != QLatin1String("sim")) {
+            throw InputError(QStringLiteral("--robot"), QStringLiteral("expected sim or serial:DEVICE, got '%1'").arg(robot));
+        }
+        if (serial && robot.size() == 7) {
+            throw InputError(QStringLiteral("--robot"), QStringLiteral("serial: needs a device, e.g. serial:/dev/ttyUSB0"));
+        }
+        for (const char* opt : {"baud", "calibration", "max-speed", "odometry-every", "timeout"}) {
+            if (!serial && p.isSet(QLatin1String(opt))) {
+                throw InputError(QStringLiteral("--%1").arg(QLatin1String(opt)), QStringLiteral("only with --robot serial:DEVICE"));
+            }
         }
         const QString networkPath = requiredOption(p, QStringLiteral("network"));
         const QString worldArg = p.isSet(QStringLiteral("world")) ? p.value(QStringLiteral("world")) : QStringLiteral("arena");
@@ -84,6 +198,47 @@ int runCommand(const QStringList& args) {
         const Network network = readNetworkFile(networkPath);
         World world = loadWorld(worldArg);
         if (p.isSet(QStringLiteral("start"))) world.robotStart = parseStart(p.value(QStringLiteral("start")));
+
+        if (serial) {
+            SerialRun run;
+            run.link.device = robot.mid(7);
+            run.link.baudRate = static_cast<qint32>(intOption(p, QStringLiteral("baud"), 1, 4000000, 38400));
+            if (!SerialLink::isSupportedBaudRate(run.link.baudRate)) {
+                throw InputError(QStringLiteral("--baud"),
+                                 QStringLiteral("expected 9600, 19200, 38400, 57600 or 115200, got '%1'").arg(run.link.baudRate));
+            }
+            run.link.timeoutMs = static_cast<int>(intOption(p, QStringLiteral("timeout"), 10, 60000, 500));
+            run.calibrationName = p.isSet(QStringLiteral("calibration")) ? p.value(QStringLiteral("calibration")) : QStringLiteral("khepera2");
+            run.loop.calibration = RobotCalibration::load(run.calibrationName);
+            run.loop.controlPeriodS = params.controlPeriodS;
+            run.loop.neuronSubsteps = params.neuronSubsteps;
+            run.loop.motors.maxUnits = static_cast<int>(intOption(p, QStringLiteral("max-speed"), 1, 127, 10));
+            run.loop.odometryEvery = static_cast<int>(intOption(p, QStringLiteral("odometry-every"), 0, 1000000, 1));
+            run.loop.wheelBaseM = params.robot.wheelBase;
+            run.loop.start = world.robotStart;
+            run.quiet = p.isSet(QStringLiteral("quiet"));
+            if (p.isSet(QStringLiteral("seconds"))) {
+                run.seconds = doubleOption(p, QStringLiteral("seconds"), 0.001, 3.0e6, 0);
+            } else {
+                run.steps = steps;
+            }
+            const QStringList serialComments{
+                QStringLiteral("arbib %1 run").arg(QStringLiteral(ARBIB_VERSION)),
+                QStringLiteral("network=%1 robot=%2 baud=%3 calibration=%4 max_speed_units=%5 odometry_every=%6")
+                    .arg(networkPath, robot).arg(run.link.baudRate).arg(run.calibrationName)
+                    .arg(run.loop.motors.maxUnits).arg(run.loop.odometryEvery),
+                QStringLiteral("control_period_s=%1 neuron_substeps=%2 %3")
+                    .arg(params.controlPeriodS).arg(params.neuronSubsteps)
+                    .arg(run.seconds > 0 ? QStringLiteral("seconds=%1").arg(run.seconds) : QStringLiteral("steps=%1").arg(run.steps)),
+                QStringLiteral("real robot: t_s wall clock; x_m,y_m,theta_rad odometry from the world's start pose; "
+                               "ir/light raw robot values; speeds = D units x 0.008 m/s; collision not measured (0)"),
+            };
+            std::unique_ptr<TraceWriter> serialTrace;
+            std::unique_ptr<SpikeWriter> serialSpikes;
+            if (p.isSet(QStringLiteral("trace"))) serialTrace = std::make_unique<TraceWriter>(p.value(QStringLiteral("trace")), serialComments);
+            if (p.isSet(QStringLiteral("spikes"))) serialSpikes = std::make_unique<SpikeWriter>(p.value(QStringLiteral("spikes")), serialComments);
+            return runOnSerial(run, network, serialTrace.get(), serialSpikes.get());
+        }
 
         const QStringList comments{
             QStringLiteral("arbib %1 run").arg(QStringLiteral(ARBIB_VERSION)),

@@ -1,5 +1,8 @@
 // arbib: the headless command line of ARBIB Workbench.
+#include <QApplication>
 #include <QCoreApplication>
+#include <cstring>
+#include <memory>
 #include <QLocale>
 
 #include "cli/CliSupport.h"
@@ -13,12 +16,22 @@ constexpr const char* kUsage =
     "  run        run a network on the simulated Khepera, write trace and spike logs\n"
     "  classify   name the behaviour in a trace (wall-following, circling, ...)\n"
     "  evolve     evolve networks with the paper's genetic programming (batch, resumable)\n"
+    "  reproduce  the paper's experiment: evolve, test, classify, prune, summary and figures\n"
+    "  bench      measure simulator and evolution speed on this machine (--json, --quick)\n"
+    "  emulate    a virtual Khepera on a pseudo-terminal, for --robot serial: without hardware\n"
     "\n"
     "'arbib <command> --help' describes a command's options.\n";
 }
 
 int main(int argc, char** argv) {
-    QCoreApplication app(argc, argv);
+    // `reproduce` renders figures (QPainter, QCustomPlot): a QApplication, offscreen unless the
+    // user chose a platform.
+    const bool figures = argc > 1 && std::strcmp(argv[1], "reproduce") == 0;
+    if (figures && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+    const std::unique_ptr<QCoreApplication> app =
+        figures ? std::make_unique<QApplication>(argc, argv)
+                : std::make_unique<QCoreApplication>(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("arbib"));
     QCoreApplication::setApplicationVersion(QStringLiteral(ARBIB_VERSION));
     QLocale::setDefault(QLocale::c());
@@ -37,6 +50,9 @@ int main(int argc, char** argv) {
     if (command == QLatin1String("run")) return runCommand(args);
     if (command == QLatin1String("classify")) return classifyCommand(args);
     if (command == QLatin1String("evolve")) return evolveCommand(args);
+    if (command == QLatin1String("reproduce")) return reproduceCommand(args);
+    if (command == QLatin1String("bench")) return benchCommand(args);
+    if (command == QLatin1String("emulate")) return emulateCommand(args);
     err(QStringLiteral("arbib: unknown command '%1'").arg(command));
     std::fputs(kUsage, stderr);
     return kExitBadInput;

@@ -21,3 +21,14 @@ qt_add_resources(arbib-workbench "workbench"
   BASE ${PROJECT_SOURCE_DIR}
   FILES ${arbib_workbench_resources}
 )
+
+# French and German translations of the workbench and its widgets, compiled in under :/i18n.
+# `cmake --build BUILD --target update_translations` refreshes the .ts files from the sources.
+get_target_property(arbib_widget_sources arbib-widgets SOURCES)
+list(FILTER arbib_widget_sources INCLUDE REGEX "\\.(cpp|h)$")
+list(TRANSFORM arbib_widget_sources PREPEND ${PROJECT_SOURCE_DIR}/widgets/)
+qt_add_translations(arbib-workbench
+  TS_FILES ${PROJECT_SOURCE_DIR}/translations/arbib_fr.ts ${PROJECT_SOURCE_DIR}/translations/arbib_de.ts
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp ${arbib_widget_sources}
+  LUPDATE_OPTIONS -no-obsolete -locations none
+)

@@ -1,12 +1,24 @@
-// arbib-workbench [--network FILE] [--world NAME|FILE] [--paused]
+// arbib-workbench [--network FILE] [--world NAME|FILE] [--paused] [--language CODE]
+//                 [--evolve CONFIG --out DIR [--threads N] [--measure]]
 // Opens the workbench on the default world with the example network of Figure 2 (built in as a
-// resource) and runs it; the options replace either and may keep it paused.
+// resource) and runs it; the options replace either and may keep it paused. --evolve starts an
+// evolution job at once (as `arbib evolve --config CONFIG --out DIR`); with --measure the
+// workbench prints the job's throughput and the event loop's worst delay and quits at the end.
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QFile>
+#include <QElapsedTimer>
 #include <QIcon>
+#include <QLibraryInfo>
+#include <QLocale>
 #include <QMessageBox>
+#include <QSettings>
+#include <QTextStream>
+#include <QTranslator>
+#include <cstdio>
 
+#include "common/LatencyProbe.h"
+#include "evolution/EvolutionPanel.h"
 #include "mainwindow/MainWindow.h"
 #include "network/NetworkJson.h"
 #include "util/InputError.h"
@@ -34,6 +46,19 @@ arbib::Network defaultNetwork(QString& problem) {
     }
 }
 
+/// Installs the translations for `code` ("fr", "de"; empty = the system locale): ours from
+/// the resources (:/i18n) and Qt's own for the standard dialogs.
+void installTranslations(QApplication& app, const QString& code) {
+    const QLocale locale = code.isEmpty() ? QLocale::system() : QLocale(code);
+    auto* ours = new QTranslator(&app);
+    if (ours->load(locale, QStringLiteral("arbib"), QStringLiteral("_"), QStringLiteral(":/i18n")))
+        QApplication::installTranslator(ours);
+    auto* qt = new QTranslator(&app);
+    if (qt->load(locale, QStringLiteral("qtbase"), QStringLiteral("_"),
+                 QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
+        QApplication::installTranslator(qt);
+}
+
 }  // namespace
 
 int main(int argc, char* argv[]) {
@@ -42,6 +67,12 @@ int main(int argc, char* argv[]) {
     QApplication::setApplicationVersion(QStringLiteral(ARBIB_VERSION));
     QApplication::setOrganizationName(QStringLiteral("ARBIB"));
     QApplication::setWindowIcon(QIcon(QStringLiteral(":/resources/arbib-workbench.svg")));
+    // The language: --language, else the View > Language choice, else the system locale.
+    QString language = QSettings().value(QStringLiteral("language")).toString();
+    for (int i = 1; i + 1 < argc; ++i)
+        if (QString::fromLocal8Bit(argv[i]) == QStringLiteral("--language"))
+            language = QString::fromLocal8Bit(argv[i + 1]);
+    installTranslations(app, language);
 
     QCommandLineParser parser;
     parser.setApplicationDescription(QApplication::translate(
@@ -59,9 +90,34 @@ int main(int argc, char* argv[]) {
     const QCommandLineOption pausedOption(
         QStringLiteral("paused"),
         QApplication::translate("main", "Open paused instead of running."));
+    const QCommandLineOption languageOption(
+        QStringLiteral("language"),
+        QApplication::translate("main", "User interface language (en, fr, de)."),
+        QApplication::translate("main", "CODE"));
+    const QCommandLineOption evolveOption(
+        QStringLiteral("evolve"),
+        QApplication::translate("main", "Start an evolution job with this configuration file."),
+        QApplication::translate("main", "CONFIG"));
+    const QCommandLineOption outOption(
+        QStringLiteral("out"),
+        QApplication::translate("main", "Output directory of the --evolve job (replaced)."),
+        QApplication::translate("main", "DIR"));
+    const QCommandLineOption threadsOption(
+        QStringLiteral("threads"),
+        QApplication::translate("main", "Evaluation threads of the --evolve job (0 = all)."),
+        QApplication::translate("main", "N"), QStringLiteral("0"));
+    const QCommandLineOption measureOption(
+        QStringLiteral("measure"),
+        QApplication::translate("main", "With --evolve: print generations per second and the "
+                                        "event loop's worst delay, then quit."));
     parser.addOption(networkOption);
     parser.addOption(worldOption);
     parser.addOption(pausedOption);
+    parser.addOption(languageOption);
+    parser.addOption(evolveOption);
+    parser.addOption(outOption);
+    parser.addOption(threadsOption);
+    parser.addOption(measureOption);
     parser.process(app);
 
     arbib::World world;
@@ -79,6 +135,7 @@ int main(int argc, char* argv[]) {
     arbib::MainWindow window(world, network);
     if (!ownNetwork && problem.isEmpty())
         window.setNetworkSourceName(QStringLiteral("figure2.json"));
+    window.restoreSettings();
     window.show();
     window.setRunning(!parser.isSet(pausedOption));
     if (parser.isSet(worldOption))
@@ -88,5 +145,51 @@ int main(int argc, char* argv[]) {
     if (!problem.isEmpty())
         QMessageBox::warning(&window, QApplication::translate("main", "No example network"),
                              problem);
+
+    arbib::LatencyProbe probe;
+    QElapsedTimer jobClock;
+    if (parser.isSet(evolveOption)) {
+        arbib::EvolutionConfig config;
+        arbib::World evolutionWorld;
+        try {
+            config = arbib::readEvolutionConfigFile(parser.value(evolveOption));
+            evolutionWorld = arbib::loadWorld(config.world);
+        } catch (const arbib::InputError& e) {
+            std::fprintf(stderr, "%s\n", qPrintable(e.message()));
+            return 2;
+        }
+        arbib::EvolutionPanel& panel = window.evolutionPanel();
+        const QString out = parser.isSet(outOption) ? parser.value(outOption)
+                                                    : arbib::EvolutionPanel::defaultOutputDirectory();
+        panel.setFormConfig(config);
+        panel.setOutputDirectory(out);
+        const int threads = parser.value(threadsOption).toInt();
+        if (parser.isSet(measureOption)) {
+            QObject::connect(&panel.controller(), &arbib::EvolutionController::jobEnded, &app,
+                             [&](bool, const QString& error) {
+                                 probe.stop();
+                                 const double s = static_cast<double>(jobClock.elapsed()) / 1000.0;
+                                 const double gens = static_cast<double>(config.generations) *
+                                                     config.runs;
+                                 std::printf("generations %g in %.3f s: %.4f generations/s; event "
+                                             "loop delay max %lld ms, p99 %.0f ms over %zu ticks%s%s\n",
+                                             gens, s, gens / s, probe.maxLatenessMs(),
+                                             probe.percentileMs(0.99), probe.ticks(),
+                                             error.isEmpty() ? "" : "; error: ",
+                                             qPrintable(error));
+                                 std::fflush(stdout);
+                                 QApplication::quit();
+                             });
+            // The probe starts with the first generation, once the window is up and painted,
+            // so it measures the event loop during evolution rather than the start-up.
+            QObject::connect(&panel.controller(), &arbib::EvolutionController::generationDone,
+                             &probe, [&probe] {
+                                 if (!probe.isRunning())
+                                     probe.start();
+                             });
+        }
+        jobClock.start();
+        panel.controller().start(config, evolutionWorld, out, threads, true);
+    }
     return app.exec();
 }

@@ -69,11 +69,11 @@ bool OperatorParams::operator==(const OperatorParams& o) const {
 
 std::array<double, 20> obstacleAvoidanceCoefficients() {
     std::array<double, 20> k{};
-    for (int i = 0; i < 8; ++i) k[static_cast<std::size_t>(i)] = -0.002;
+    for (int i = 0; i < 8; ++i) k[static_cast<std::size_t>(i)] = -0.0005;
     k[16] = 1.0;   // left forward
-    k[17] = -0.3;  // left reverse
+    k[17] = -1.0;  // left reverse
     k[18] = 1.0;   // right forward
-    k[19] = -0.3;  // right reverse
+    k[19] = -1.0;  // right reverse
     return k;
 }
 

@@ -57,9 +57,12 @@ enum class StartPoses {
 
 /// The evaluation of section 2.3.
 struct EvaluationParams {
-    int steps = 1000;  ///< T, control steps per trial (30 ms each: 30 s)
-    int trials = 2;    ///< a_j is the mean of a over the trials
-    StartPoses startPoses = StartPoses::Random;
+    /// T, control steps per trial (30 ms each: 60 s, long enough to meet two corners of
+    /// `arena` from its start pose, so that a network must handle walls, not only one wall).
+    int steps = 2000;
+    int trials = 1;  ///< a_j is the mean of a over the trials
+    /// From the world's start pose, as the paper's runs start (Figure 7: lower right, facing up).
+    StartPoses startPoses = StartPoses::WorldDefault;
     /// k0..k7 on the IR sums R_i, k8..k15 on the light sums L_i, k16..k19 on the motor
     /// spike counts M_lf, M_lr, M_rf, M_rr. Defaults: obstacleAvoidanceCoefficients().
     std::array<double, 20> k{};
@@ -74,9 +77,10 @@ struct EvaluationParams {
     bool operator==(const EvaluationParams& o) const;
 };
 
-/// Defaults that favour obstacle avoidance: IR sums negative (-0.002 per raw unit, so a
-/// sensor touching a wall, ~1000, costs 2 per step), light 0, forward motor spikes +1,
-/// reverse motor spikes -0.3.
+/// Defaults that favour obstacle avoidance: IR sums negative (-0.0005 per raw unit, so a
+/// sensor touching a wall, ~1000, costs 0.5 per step and a front pressed against a wall more
+/// than driving earns), light 0, forward motor spikes +1, reverse motor spikes -1 (so that
+/// M_l and M_r measure net drive and spinning on the spot earns nothing; docs/evolution.md).
 std::array<double, 20> obstacleAvoidanceCoefficients();
 
 struct EvolutionConfig {

@@ -204,6 +204,7 @@ std::vector<Network> EvolutionRun::nextPopulation() {
 bool EvolutionRun::evaluate(const std::vector<Network>& pop, int generation,
                             std::vector<double>& scores) {
     const std::vector<Pose> starts = startPosesFor(world_, config_.evaluation, rng_);
+    const NetworkEvaluator evaluator(world_, config_.evaluation);  // world compiled once
     scores.assign(pop.size(), 0.0);
     std::atomic<std::size_t> next{0};
     std::atomic<bool> stopped{false};
@@ -221,7 +222,7 @@ bool EvolutionRun::evaluate(const std::vector<Network>& pop, int generation,
             try {
                 const std::uint64_t seed =
                     Rng::derive(seed_, static_cast<std::uint64_t>(generation), i);
-                scores[i] = evaluateNetwork(world_, pop[i], config_.evaluation, starts, seed);
+                scores[i] = evaluator.evaluate(pop[i], starts, seed);
             } catch (...) {
                 const std::lock_guard<std::mutex> lock(failureMutex);
                 if (!failure)

@@ -43,9 +43,8 @@ SimulationParams evaluationSimulationParams(const EvaluationParams& e, std::uint
     return p;
 }
 
-Accumulator runTrial(const World& world, const Network& net, const SimulationParams& params,
-                     const Pose& start, int steps) {
-    Simulation sim(world, net, params);
+namespace {
+Accumulator runTrialIn(Simulation& sim, const Pose& start, int steps) {
     sim.setPose(start);
     Accumulator acc;
     for (int s = 0; s < steps; ++s) {
@@ -54,15 +53,31 @@ Accumulator runTrial(const World& world, const Network& net, const SimulationPar
     }
     return acc;
 }
+}  // namespace
+
+Accumulator runTrial(const World& world, const Network& net, const SimulationParams& params,
+                     const Pose& start, int steps) {
+    Simulation sim(world, net, params);
+    return runTrialIn(sim, start, steps);
+}
 
 double evaluateNetwork(const World& world, const Network& net, const EvaluationParams& e,
                        const std::vector<Pose>& starts, std::uint64_t seed) {
+    return NetworkEvaluator(world, e).evaluate(net, starts, seed);
+}
+
+NetworkEvaluator::NetworkEvaluator(const World& world, const EvaluationParams& e)
+    : world_(compileKheperaWorld(world)), params_(e) {}
+
+double NetworkEvaluator::evaluate(const Network& net, const std::vector<Pose>& starts,
+                                  std::uint64_t seed) const {
     if (starts.empty())
         return 0.0;
     double sum = 0.0;
     for (std::size_t t = 0; t < starts.size(); ++t) {
-        const SimulationParams params = evaluationSimulationParams(e, Rng::derive(seed, t));
-        sum += runTrial(world, net, params, starts[t], e.steps).scaledValue(e.k);
+        const SimulationParams params = evaluationSimulationParams(params_, Rng::derive(seed, t));
+        Simulation sim(world_, net, params);
+        sum += runTrialIn(sim, starts[t], params_.steps).scaledValue(params_.k);
     }
     return sum / static_cast<double>(starts.size());
 }

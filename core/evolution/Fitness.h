@@ -10,6 +10,7 @@
 // F_j = a_j + |min a| (SusSelection::shiftedFitness).
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "evolution/EvolutionConfig.h"
@@ -46,6 +47,20 @@ Accumulator runTrial(const World& world, const Network& net, const SimulationPar
 /// noise seeded by Rng::derive(seed, t). `starts` holds EvaluationParams::trials poses.
 double evaluateNetwork(const World& world, const Network& net, const EvaluationParams& e,
                        const std::vector<Pose>& starts, std::uint64_t seed);
+
+/// The evaluation of many networks in one world, as evolution does it: the world is compiled
+/// once (KheperaWorldModel) and shared by every trial. evaluate() gives exactly
+/// evaluateNetwork()'s result; it is const and may be called from several threads at once.
+class NetworkEvaluator {
+public:
+    NetworkEvaluator(const World& world, const EvaluationParams& e);
+    double evaluate(const Network& net, const std::vector<Pose>& starts,
+                    std::uint64_t seed) const;
+
+private:
+    std::shared_ptr<const KheperaWorldModel> world_;
+    EvaluationParams params_;
+};
 
 /// A pose whose disc (robot radius + `margin`) is inside the arena and clear of every
 /// obstacle, heading uniform; drawn with `rng`. Falls back to the world's start pose when

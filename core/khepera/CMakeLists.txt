@@ -1,1 +1,12 @@
-target_sources(arbib-core PRIVATE)
+target_sources(arbib-core PRIVATE
+  ControlLoop.cpp ControlLoop.h
+  KheperaEmulator.cpp KheperaEmulator.h
+  Protocol.cpp Protocol.h
+  PseudoTerminal.cpp PseudoTerminal.h
+  RobotLink.cpp RobotLink.h
+  RobotMapping.cpp RobotMapping.h
+  SerialLink.cpp SerialLink.h
+  SimulatedLink.cpp SimulatedLink.h
+  VirtualKhepera.cpp VirtualKhepera.h
+)
+target_link_libraries(arbib-core PUBLIC Qt6::SerialPort)

@@ -66,6 +66,7 @@ CompiledNetwork::CompiledNetwork(const Network& net, double stepMs) : stepMs_(st
     state_.resize(n);
     stimulus_.assign(n, 0.0);
     spiked_.assign(n, 0);
+    fired_.assign(n, 0);
     ring_.assign(n * static_cast<std::size_t>(ringSize_), 0.0);
     reset();
 }
@@ -74,9 +75,11 @@ void CompiledNetwork::reset() {
     for (std::size_t i = 0; i < state_.size(); ++i) state_[i] = restingState(constants_[i]);
     std::fill(stimulus_.begin(), stimulus_.end(), 0.0);
     std::fill(spiked_.begin(), spiked_.end(), std::uint8_t{0});
+    firedCount_ = 0;
     std::fill(ring_.begin(), ring_.end(), 0.0);
     motorSpikes_.fill(0);
     steps_ = 0;
+    slot_ = 0;
 }
 
 int CompiledNetwork::indexOf(int neuronId) const {
@@ -87,8 +90,11 @@ int CompiledNetwork::indexOf(int neuronId) const {
 
 void CompiledNetwork::step(const SensorFrame& sensors) {
     ++steps_;
+    // slot_ == steps_ % ringSize_, kept by increment instead of a division.
+    if (++slot_ == ringSize_)
+        slot_ = 0;
     const std::size_t ring = static_cast<std::size_t>(ringSize_);
-    const std::size_t slot = static_cast<std::size_t>(steps_ % ringSize_);
+    const int slot = slot_;
 
     for (const SensorTap& tap : sensorTaps_) {
         const double raw =
@@ -96,27 +102,46 @@ void CompiledNetwork::step(const SensorFrame& sensors) {
         stimulus_[static_cast<std::size_t>(tap.index)] = sensoryStimulus(tap.type, tap.mode, raw);
     }
 
+    // Update and propagation in one pass: a spike of step n lands in slots n + d with
+    // 1 <= d < ringSize_, never in the current slot that later neurons of this pass read, and
+    // each target slot still receives its weights by presynaptic index, then synapse order.
+    // Raw pointers: the byte stores to spiked_ could otherwise alias every member.
     const std::size_t n = state_.size();
+    LifState* state = state_.data();
+    const LifConstants* constants = constants_.data();
+    const double* stimulus = stimulus_.data();
+    const std::int8_t* motorRole = motorRole_.data();
+    std::uint8_t* spiked = spiked_.data();
+    double* pendingRing = ring_.data();
+    const int* rowStart = rowStart_.data();
+    const int* synPost = synPost_.data();
+    const int* synDelay = synDelay_.data();
+    const double* synWeight = synWeightMv_.data();
+    const int ringSize = ringSize_;
+    int motorCount[4] = {0, 0, 0, 0};
+    int* firedList = fired_.data();
+    int firedCount = 0;
     for (std::size_t i = 0; i < n; ++i) {
-        double& pending = ring_[i * ring + slot];
-        spiked_[i] = stepLif(state_[i], constants_[i], stimulus_[i], pending) ? 1 : 0;
+        double& pending = pendingRing[i * ring + static_cast<std::size_t>(slot)];
+        const bool fired = stepLif(state[i], constants[i], stimulus[i], pending);
         pending = 0.0;
-    }
-
-    motorSpikes_.fill(0);
-    for (std::size_t i = 0; i < n; ++i) {
-        if (spiked_[i] == 0)
+        spiked[i] = fired ? 1 : 0;
+        if (!fired)
             continue;
-        if (motorRole_[i] >= 0)
-            ++motorSpikes_[static_cast<std::size_t>(motorRole_[i])];
-        const int end = rowStart_[i + 1];
-        for (int k = rowStart_[i]; k < end; ++k) {
-            const auto sk = static_cast<std::size_t>(k);
-            const std::size_t arrival =
-                static_cast<std::size_t>((steps_ + synDelay_[sk]) % ringSize_);
-            ring_[static_cast<std::size_t>(synPost_[sk]) * ring + arrival] += synWeightMv_[sk];
+        firedList[firedCount++] = static_cast<int>(i);
+        if (motorRole[i] >= 0)
+            ++motorCount[motorRole[i]];
+        const int end = rowStart[i + 1];
+        for (int k = rowStart[i]; k < end; ++k) {
+            int arrival = slot + synDelay[k];
+            if (arrival >= ringSize)
+                arrival -= ringSize;
+            pendingRing[static_cast<std::size_t>(synPost[k]) * ring +
+                        static_cast<std::size_t>(arrival)] += synWeight[k];
         }
     }
+    for (std::size_t r = 0; r < 4; ++r) motorSpikes_[r] = motorCount[r];
+    firedCount_ = firedCount;
 }
 
 }  // namespace arbib

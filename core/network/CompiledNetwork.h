@@ -33,6 +33,10 @@ public:
     int neuronId(int index) const { return ids_[index]; }
     int indexOf(int neuronId) const;  ///< -1 when absent
     bool spiked(int index) const { return spiked_[index] != 0; }
+    /// The neurons that spiked in the last step: spikedIndex(0 .. spikedCount() - 1) are their
+    /// indices, ascending (the set of i with spiked(i)), for loops that skip silent neurons.
+    int spikedCount() const { return firedCount_; }
+    int spikedIndex(int k) const { return fired_[static_cast<std::size_t>(k)]; }
     double potential(int index) const { return state_[index].vMv; }  ///< mV
     /// Spikes emitted in the last step by motor neurons of each MotorRole (indexed by the enum).
     const std::array<int, 4>& motorSpikes() const { return motorSpikes_; }
@@ -55,6 +59,8 @@ private:
     std::vector<double> stimulus_;        ///< s of the current step, 0 for non-sensory neurons
     std::vector<std::int8_t> motorRole_;  ///< MotorRole as int, -1 for non-motor neurons
     std::vector<std::uint8_t> spiked_;
+    std::vector<int> fired_;  ///< size(); the first firedCount_ are the last step's spikes
+    int firedCount_ = 0;
     std::vector<SensorTap> sensorTaps_;
     std::vector<std::pair<int, int>> idToIndex_;  ///< sorted by id
 
@@ -68,6 +74,7 @@ private:
     // that step; ringSize_ = max delay + 1.
     std::vector<double> ring_;
     int ringSize_ = 1;
+    int slot_ = 0;  ///< steps_ % ringSize_
 
     std::array<int, 4> motorSpikes_{};
     std::int64_t steps_ = 0;

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <limits>
+#include <numeric>
 #include <vector>
 
 #include "robot/BoxScale.h"
@@ -45,9 +47,24 @@ constexpr SensorPose kSensorPoses[kSensorCount] = {
 };
 
 double wrapAngle(double a) {
-    a = std::remainder(a, 2.0 * kPi);
-    return a;
+    // remainder(a, 2 pi) returns a itself whenever |a| <= pi (the nearest multiple is 0, and pi
+    // is exactly half the double 2 pi), so only the rare wrap pays for the library call.
+    if (std::abs(a) <= kPi)
+        return a;
+    return std::remainder(a, 2.0 * kPi);
 }
+
+/// The point (ox, oy) + rotation(c, s) (qx, qy), written once so that every caller rounds alike.
+inline double rotatedX(double ox, double c, double s, double qx, double qy) {
+    return ox + c * qx - s * qy;
+}
+inline double rotatedY(double oy, double c, double s, double qx, double qy) {
+    return oy + s * qx + c * qy;
+}
+
+/// Margin (m) on every conservative skip test: far above the rounding of the positions
+/// (< 1e-15 m) and of Box2D's float arithmetic (< 1e-7 m at our scale).
+constexpr double kSkipMargin = 1e-5;
 
 }  // namespace
 
@@ -71,32 +88,12 @@ double kheperaIIProximity(double distance) {
     return 0.0;
 }
 
-struct KheperaSim::Impl {
-    World world;
-    KheperaParams params;
-    Pose pose;
-
-    ObstacleRaster raster;
-    std::vector<OrientedRect> rects;     // one per world object
-    std::vector<b2PolygonShape> shapes;  // the same, in Box2D units about their own centre
-    std::vector<float> shapeAngles;
-    std::vector<int> litLamps;  // indices into rects
-
-    // Uniform-grid broad phase over the arena (CSR layout).
-    int gridCols = 1, gridRows = 1;
-    std::vector<int> cellStart, cellItems;
-    std::vector<unsigned> stamp;
-    unsigned stampGen = 0;
-
-    // Michel IR sample points in the robot frame: sensor, ray (left, centre, right), point.
-    std::array<std::array<std::array<Vec2, 5>, 3>, kSensorCount> irPoints{};
-
-    void rebuild() {
+/// Everything derived from the world alone (docs/performance.md): built once, then shared
+/// read-only by every KheperaSim of that world, in any number of threads.
+class KheperaWorldModel {
+public:
+    explicit KheperaWorldModel(const World& w) : world(w) {
         raster.build(world);
-        rects.clear();
-        shapes.clear();
-        shapeAngles.clear();
-        litLamps.clear();
         for (std::size_t i = 0; i < world.objects.size(); ++i) {
             const WorldObject& o = world.objects[i];
             rects.emplace_back(o);
@@ -122,29 +119,12 @@ struct KheperaSim::Impl {
                 }
             }
         }
+        allIndices.resize(rects.size());
+        std::iota(allIndices.begin(), allIndices.end(), 0);
         cellStart.assign(cells.size() + 1, 0);
-        cellItems.clear();
         for (std::size_t k = 0; k < cells.size(); ++k) {
             cellItems.insert(cellItems.end(), cells[k].begin(), cells[k].end());
             cellStart[k + 1] = static_cast<int>(cellItems.size());
-        }
-        stamp.assign(rects.size(), 0);
-        stampGen = 0;
-    }
-
-    void buildSamples() {
-        const double px = ObstacleRaster::kMichelPixel;
-        for (int i = 0; i < kSensorCount; ++i) {
-            const SensorPose& sp = kSensorPoses[i];
-            const double c = std::cos(sp.heading), s = std::sin(sp.heading);
-            auto at = [&](double f, double side) {
-                return Vec2{sp.x + c * f - s * side, sp.y + s * f + c * side};
-            };
-            for (int k = 0; k < 5; ++k) {
-                irPoints[i][0][k] = at(kSideForward[k] * px, kSideSideways[k] * px);
-                irPoints[i][1][k] = at(kCentreForward[k] * px, 0.0);
-                irPoints[i][2][k] = at(kSideForward[k] * px, -kSideSideways[k] * px);
-            }
         }
     }
 
@@ -155,21 +135,185 @@ struct KheperaSim::Impl {
         return std::clamp(static_cast<int>(std::floor(y / kGridCell)), 0, gridRows - 1);
     }
 
+    World world;
+    ObstacleRaster raster;
+    std::vector<OrientedRect> rects;     // one per world object
+    std::vector<b2PolygonShape> shapes;  // the same, in Box2D units about their own centre
+    std::vector<float> shapeAngles;
+    std::vector<int> litLamps;  // indices into rects
+    // Uniform-grid broad phase over the arena (CSR layout).
+    int gridCols = 1, gridRows = 1;
+    std::vector<int> cellStart, cellItems;
+    std::vector<int> allIndices;  // 0 .. rects.size() - 1
+};
+
+std::shared_ptr<const KheperaWorldModel> compileKheperaWorld(const World& world) {
+    return std::make_shared<const KheperaWorldModel>(world);
+}
+
+const World& worldOf(const KheperaWorldModel& model) {
+    return model.world;
+}
+
+namespace {
+
+/// The Michel 1996 sample points of the 8 sensors in the robot frame, and for each sensor the
+/// disc that holds its 15 points (centre, radius), for the clearance test of sense(). The
+/// same for every robot: built once.
+struct MichelSamples {
+    std::array<std::array<std::array<Vec2, 5>, 3>, kSensorCount> points{};
+    std::array<Vec2, kSensorCount> centre{};
+    std::array<double, kSensorCount> radius{};
+    // skip[ray][k][D]: the first point after k that may be in an obstacle when point k's pixel
+    // has clearance D (points nearer to point k than (D - 1) pixels are free). The same for
+    // every sensor: its points are a rigid motion of the same offsets.
+    std::array<std::array<std::array<std::uint8_t, ObstacleRaster::kMaxClearance + 1>, 5>, 3>
+        skip{};
+
+    MichelSamples() {
+        const double px = ObstacleRaster::kMichelPixel;
+        for (int i = 0; i < kSensorCount; ++i) {
+            const SensorPose& sp = kSensorPoses[i];
+            const double c = std::cos(sp.heading), s = std::sin(sp.heading);
+            auto at = [&](double f, double side) {
+                return Vec2{sp.x + c * f - s * side, sp.y + s * f + c * side};
+            };
+            double minX = 1e9, minY = 1e9, maxX = -1e9, maxY = -1e9;
+            for (int k = 0; k < 5; ++k) {
+                points[i][0][k] = at(kSideForward[k] * px, kSideSideways[k] * px);
+                points[i][1][k] = at(kCentreForward[k] * px, 0.0);
+                points[i][2][k] = at(kSideForward[k] * px, -kSideSideways[k] * px);
+                for (const auto& ray : points[i]) {
+                    minX = std::min(minX, ray[k].x), maxX = std::max(maxX, ray[k].x);
+                    minY = std::min(minY, ray[k].y), maxY = std::max(maxY, ray[k].y);
+                }
+            }
+            centre[i] = {0.5 * (minX + maxX), 0.5 * (minY + maxY)};
+            double r = 0.0;
+            for (const auto& ray : points[i]) {
+                for (const Vec2& q : ray)
+                    r = std::max(r, std::hypot(q.x - centre[i].x, q.y - centre[i].y));
+            }
+            radius[i] = r;
+        }
+        for (int ray = 0; ray < 3; ++ray) {
+            const auto& pts = points[0][static_cast<std::size_t>(ray)];
+            for (int k = 0; k < 5; ++k) {
+                for (int d = 0; d <= ObstacleRaster::kMaxClearance; ++d) {
+                    const double free = (d - 1) * px - kSkipMargin;
+                    int next = k + 1;
+                    while (next < 5 && std::hypot(pts[next].x - pts[k].x,
+                                                  pts[next].y - pts[k].y) < free) {
+                        ++next;
+                    }
+                    skip[ray][k][d] = static_cast<std::uint8_t>(next);
+                }
+            }
+        }
+    }
+};
+
+const MichelSamples& michelSamples() {
+    static const MichelSamples samples;
+    return samples;
+}
+
+}  // namespace
+
+struct KheperaSim::Impl {
+    std::shared_ptr<const KheperaWorldModel> model;
+    KheperaParams params;
+    Pose pose;
+
+    // Broad-phase visit stamps (per robot: scratch of forNear()).
+    std::vector<unsigned> stamp;
+    unsigned stampGen = 0;
+
+    // cos and sin of the heading trigTheta, left by move() for the next sense() and move().
+    // Matched by bit pattern (cos/sin of -0.0 and +0.0 differ in the sign of the sine).
+    double trigTheta = std::numeric_limits<double>::quiet_NaN();
+    double cosTheta = 1.0, sinTheta = 0.0;
+
+    // Free-space certificate: from (certX, certY) every obstacle box is more than certGap away
+    // (Chebyshev) and so is the arena's edge, so at a pose (x, y) everything is more than
+    // certGap - |x - certX| - |y - certY| away. While that exceeds the contact reach, no
+    // obstacle can touch the body and the contact tests are skipped (their result is known).
+    double certX = 0.0, certY = 0.0;
+    double certGap = -1.0;
+
+    void setModel(std::shared_ptr<const KheperaWorldModel> m) {
+        model = std::move(m);
+        stamp.assign(model->rects.size(), 0);
+        stampGen = 0;
+        certGap = -1.0;
+    }
+
+    /// Lower bound (m) on the Chebyshev distance from the robot's centre to every obstacle box
+    /// and to the arena's edge, from the certificate.
+    double certifiedGap() const {
+        return certGap - (std::abs(pose.x - certX) + std::abs(pose.y - certY));
+    }
+
+    /// Renews the certificate at the current pose when it was made more than 1 mm away.
+    void renewCertificate() {
+        if (certGap >= 0.0 && std::abs(pose.x - certX) + std::abs(pose.y - certY) < 0.001)
+            return;
+        // Objects outside the grid cells of the square of half-size kWindow are farther than
+        // kWindow (Chebyshev): the window's objects and the edge decide the rest.
+        constexpr double kWindow = kGridCell;
+        const World& w = world();
+        double gap = std::min({kWindow, pose.x, w.width - pose.x, pose.y, w.height - pose.y});
+        forNear(pose.x, pose.y, kWindow, [&](int idx) {
+            const Aabb& b = model->rects[idx].bounds();
+            const double gx = std::max(b.minX - pose.x, pose.x - b.maxX);
+            const double gy = std::max(b.minY - pose.y, pose.y - b.maxY);
+            gap = std::min(gap, std::max(gx, gy));
+        });
+        certX = pose.x;
+        certY = pose.y;
+        certGap = std::max(gap, 0.0);
+    }
+
+    /// True when no obstacle box and no arena side can be within `reach` (m) of the centre.
+    bool certainlyClear(double reach) const {
+        return certifiedGap() > reach + kSkipMargin;
+    }
+
+    const World& world() const { return model->world; }
+
+    /// cos and sin of `theta`: the remembered pair when it is this heading's. Read-only, so
+    /// sense() stays safe to call from several threads at once.
+    void trig(double theta, double& c, double& s) const {
+        if (std::memcmp(&theta, &trigTheta, sizeof theta) == 0) {
+            c = cosTheta;
+            s = sinTheta;
+        } else {
+            c = std::cos(theta);
+            s = std::sin(theta);
+        }
+    }
+    void rememberTrig(double theta, double c, double s) {
+        trigTheta = theta;
+        cosTheta = c;
+        sinTheta = s;
+    }
+
     /// Calls f(index) once for each object whose cell range meets the square of half-size
     /// `reach` about (x, y).
     template <typename F>
     void forNear(double x, double y, double reach, F&& f) {
+        const KheperaWorldModel& w = *model;
         if (++stampGen == 0) {
             std::fill(stamp.begin(), stamp.end(), 0u);
             stampGen = 1;
         }
-        const int c0 = cellCol(x - reach), c1 = cellCol(x + reach);
-        const int r0 = cellRow(y - reach), r1 = cellRow(y + reach);
+        const int c0 = w.cellCol(x - reach), c1 = w.cellCol(x + reach);
+        const int r0 = w.cellRow(y - reach), r1 = w.cellRow(y + reach);
         for (int r = r0; r <= r1; ++r) {
             for (int c = c0; c <= c1; ++c) {
-                const int cell = r * gridCols + c;
-                for (int k = cellStart[cell]; k < cellStart[cell + 1]; ++k) {
-                    const int idx = cellItems[k];
+                const int cell = r * w.gridCols + c;
+                for (int k = w.cellStart[cell]; k < w.cellStart[cell + 1]; ++k) {
+                    const int idx = w.cellItems[k];
                     if (stamp[idx] == stampGen)
                         continue;
                     stamp[idx] = stampGen;
@@ -179,22 +323,33 @@ struct KheperaSim::Impl {
         }
     }
 
+    /// True when obstacle `idx` is certainly farther than `radius` (m) from the robot's centre:
+    /// its bounding box is, with a margin that covers Box2D's float rounding. A cheap test that
+    /// lets collide() be skipped without changing any result.
+    bool certainlyApart(int idx, double radius) const {
+        const Aabb& b = model->rects[idx].bounds();
+        const double reach = radius + kSkipMargin;
+        return b.minX - pose.x > reach || pose.x - b.maxX > reach || b.minY - pose.y > reach ||
+               pose.y - b.maxY > reach;
+    }
+
     /// Box2D manifold of obstacle `idx` against a circle of radius `radius` (m) at the
     /// robot's position; returns the separation (m) and the unit normal (obstacle -> robot), or
     /// false when they do not touch.
     bool collide(int idx, double radius, double& separation, b2Vec2& normal) const {
-        const Vec2 c = rects[idx].centre();
-        const b2Transform xfA(toBox(c.x - pose.x, c.y - pose.y), b2Rot(shapeAngles[idx]));
+        const KheperaWorldModel& w = *model;
+        const Vec2 c = w.rects[idx].centre();
+        const b2Transform xfA(toBox(c.x - pose.x, c.y - pose.y), b2Rot(w.shapeAngles[idx]));
         const b2Transform xfB(b2Vec2(0.0f, 0.0f), b2Rot(0.0f));
         b2CircleShape circle;
         circle.m_p.SetZero();
         circle.m_radius = toBox(radius);
         b2Manifold m;
-        b2CollidePolygonAndCircle(&m, &shapes[idx], xfA, &circle, xfB);
+        b2CollidePolygonAndCircle(&m, &w.shapes[idx], xfA, &circle, xfB);
         if (m.pointCount == 0)
             return false;
         b2WorldManifold wm;
-        wm.Initialize(&m, xfA, shapes[idx].m_radius, xfB, circle.m_radius);
+        wm.Initialize(&m, xfA, w.shapes[idx].m_radius, xfB, circle.m_radius);
         separation = fromBox(wm.separations[0]);
         normal = wm.normal;
         return true;
@@ -203,8 +358,8 @@ struct KheperaSim::Impl {
     /// Keeps the disc inside the arena; returns true when it had to move.
     bool clampToArena() {
         const double r = params.radius;
-        const double nx = std::clamp(pose.x, r, world.width - r);
-        const double ny = std::clamp(pose.y, r, world.height - r);
+        const double nx = std::clamp(pose.x, r, world().width - r);
+        const double ny = std::clamp(pose.y, r, world().height - r);
         const bool moved = nx != pose.x || ny != pose.y;
         pose.x = nx;
         pose.y = ny;
@@ -216,7 +371,13 @@ struct KheperaSim::Impl {
         const double r = params.radius;
         for (int it = 0; it < iterations; ++it) {
             bool moved = clampToArena();
+            renewCertificate();
+            if (!moved && certainlyClear(r + kContactGap))
+                return true;  // every object below would be certainlyApart()
             forNear(pose.x, pose.y, r + kContactGap, [&](int idx) {
+                // Apart means no manifold or a positive separation: nothing to push.
+                if (certainlyApart(idx, r))
+                    return;
                 double sep = 0.0;
                 b2Vec2 n;
                 if (collide(idx, r, sep, n) && sep < -kPenetrationSlop) {
@@ -235,8 +396,9 @@ struct KheperaSim::Impl {
     /// Exact (double) gap between the disc at (x, y) and everything solid.
     double clearanceAt(double x, double y) const {
         const double r = params.radius;
-        double gap = std::min(std::min(x, world.width - x), std::min(y, world.height - y)) - r;
-        for (const OrientedRect& rect : rects) {
+        const World& w = world();
+        double gap = std::min(std::min(x, w.width - x), std::min(y, w.height - y)) - r;
+        for (const OrientedRect& rect : model->rects) {
             const Aabb& b = rect.bounds();
             if (b.maxX < x - r - gap || b.minX > x + r + gap || b.maxY < y - r - gap ||
                 b.minY > y + r + gap) {
@@ -248,33 +410,38 @@ struct KheperaSim::Impl {
     }
 
     int countContacts() const {
+        const KheperaWorldModel& w = *model;
         const double r = params.radius;
+        if (certainlyClear(r + kContactGap))
+            return 0;  // no side within reach, every object certainlyApart()
         int n = 0;
         if (pose.x - r <= kContactGap)
             ++n;
-        if (world.width - pose.x - r <= kContactGap)
+        if (world().width - pose.x - r <= kContactGap)
             ++n;
         if (pose.y - r <= kContactGap)
             ++n;
-        if (world.height - pose.y - r <= kContactGap)
+        if (world().height - pose.y - r <= kContactGap)
             ++n;
         const double reach = r + kContactGap;
-        const int c0 = cellCol(pose.x - reach), c1 = cellCol(pose.x + reach);
-        const int r0 = cellRow(pose.y - reach), r1 = cellRow(pose.y + reach);
+        const int c0 = w.cellCol(pose.x - reach), c1 = w.cellCol(pose.x + reach);
+        const int r0 = w.cellRow(pose.y - reach), r1 = w.cellRow(pose.y + reach);
         // Without the mutable stamp (const): count an object in the first cell that holds it.
         for (int row = r0; row <= r1; ++row) {
             for (int col = c0; col <= c1; ++col) {
-                const int cell = row * gridCols + col;
-                for (int k = cellStart[cell]; k < cellStart[cell + 1]; ++k) {
-                    const int idx = cellItems[k];
-                    const Aabb& b = rects[idx].bounds();
-                    const int firstCol = std::max(c0, cellCol(b.minX));
-                    const int firstRow = std::max(r0, cellRow(b.minY));
+                const int cell = row * w.gridCols + col;
+                for (int k = w.cellStart[cell]; k < w.cellStart[cell + 1]; ++k) {
+                    const int idx = w.cellItems[k];
+                    if (certainlyApart(idx, reach))
+                        continue;
+                    const Aabb& b = w.rects[idx].bounds();
+                    const int firstCol = std::max(c0, w.cellCol(b.minX));
+                    const int firstRow = std::max(r0, w.cellRow(b.minY));
                     if (firstCol != col || firstRow != row)
                         continue;
                     double sep = 0.0;
                     b2Vec2 nrm;
-                    if (collide(idx, r + kContactGap, sep, nrm))
+                    if (collide(idx, reach, sep, nrm))
                         ++n;
                 }
             }
@@ -286,8 +453,8 @@ struct KheperaSim::Impl {
     void place(const Pose& p) {
         pose = p;
         if (!std::isfinite(pose.x) || !std::isfinite(pose.y)) {
-            pose.x = 0.5 * world.width;
-            pose.y = 0.5 * world.height;
+            pose.x = 0.5 * world().width;
+            pose.y = 0.5 * world().height;
         }
         if (!std::isfinite(pose.theta))
             pose.theta = 0.0;
@@ -295,7 +462,7 @@ struct KheperaSim::Impl {
         if (resolve(64) && clearanceAt(pose.x, pose.y) >= -kPenetrationSlop)
             return;
         const Pose origin = pose;
-        const double maxR = std::max(world.width, world.height);
+        const double maxR = std::max(world().width, world().height);
         for (double ring = 0.005; ring <= maxR; ring += 0.005) {
             const int steps = std::max(8, static_cast<int>(2.0 * kPi * ring / 0.005));
             for (int k = 0; k < steps; ++k) {
@@ -310,11 +477,45 @@ struct KheperaSim::Impl {
         pose = origin;  // nowhere free: leave it where the push-out put it
     }
 
+    /// Michel 1996 raw sum S of sensor i (before noise) with the heading's cos c and sin s.
+    double michelSum(int i, double c, double s) const {
+        const MichelSamples& ms = michelSamples();
+        const ObstacleRaster& raster = model->raster;
+        // If the disc holding the 15 points is clear of every obstacle pixel, so is each point:
+        // S = 0 without looking (ObstacleRaster.h states the bound).
+        const Vec2& k0 = ms.centre[i];
+        const int clear = raster.clearanceAt(rotatedX(pose.x, c, s, k0.x, k0.y),
+                                             rotatedY(pose.y, c, s, k0.x, k0.y));
+        if ((clear - 1) * raster.pixelSize() > ms.radius[i] + kSkipMargin)
+            return 0.0;
+        // Each ray: its first point in an obstacle counts. A free point's clearance also
+        // clears the points of the ray near it, which are then not looked at.
+        double value = 0.0;
+        for (int ray = 0; ray < 3; ++ray) {
+            const double* values = ray == 1 ? kCentreValue : kSideValue;
+            for (int k = 0; k < 5;) {
+                const Vec2& q = ms.points[i][ray][k];
+                const int d = raster.probe(rotatedX(pose.x, c, s, q.x, q.y),
+                                           rotatedY(pose.y, c, s, q.x, q.y));
+                if (d == 0 || (d < 0 && raster.outsideIsSolid())) {
+                    value += values[k];
+                    break;
+                }
+                k = d < 0 ? k + 1 : ms.skip[ray][k][d];
+            }
+        }
+        return value;
+    }
+
     double lightAt(double sx, double sy, double heading) const {
         double value = kLightDark;
-        for (int li : litLamps) {
-            const Vec2 lc = rects[li].centre();
+        for (int li : model->litLamps) {
+            const Vec2 lc = model->rects[li].centre();
             const double dx = lc.x - sx, dy = lc.y - sy;
+            // hypot(dx, dy) >= kLightRange for certain: skip the lamp before paying for hypot.
+            const double far = kLightRange * (1.0 + 1e-9);
+            if (std::abs(dx) >= far || std::abs(dy) >= far || dx * dx + dy * dy >= far * far)
+                continue;
             const double dist = std::hypot(dx, dy);
             if (dist >= kLightRange)
                 continue;
@@ -331,6 +532,7 @@ struct KheperaSim::Impl {
 
     bool occluded(int lamp, double ax, double ay, double bx, double by) const {
         const Aabb seg{std::min(ax, bx), std::min(ay, by), std::max(ax, bx), std::max(ay, by)};
+        const std::vector<OrientedRect>& rects = model->rects;
         for (std::size_t i = 0; i < rects.size(); ++i) {
             if (static_cast<int>(i) == lamp)
                 continue;
@@ -343,23 +545,28 @@ struct KheperaSim::Impl {
     }
 
     /// Nearest obstacle (m) along the unit ray from (ox, oy), up to kKheperaIIRange; the range
-    /// itself when nothing is hit.
-    double rayDistance(double ox, double oy, double dx, double dy) const {
+    /// itself when nothing is hit. `near` holds the obstacles that can be within range of the
+    /// sensor (a superset of those whose box meets the ray's box; the result is the minimum
+    /// over them, so their order does not matter).
+    double rayDistance(double ox, double oy, double dx, double dy, const int* near,
+                       int nearCount) const {
         double best = kKheperaIIRange;
-        if (world.solidBorder) {
+        const World& w = world();
+        if (w.solidBorder) {
             if (dx > 0.0)
-                best = std::min(best, (world.width - ox) / dx);
+                best = std::min(best, (w.width - ox) / dx);
             if (dx < 0.0)
                 best = std::min(best, -ox / dx);
             if (dy > 0.0)
-                best = std::min(best, (world.height - oy) / dy);
+                best = std::min(best, (w.height - oy) / dy);
             if (dy < 0.0)
                 best = std::min(best, -oy / dy);
             best = std::max(best, 0.0);
         }
         const double ex = ox + dx * best, ey = oy + dy * best;
         const Aabb ray{std::min(ox, ex), std::min(oy, ey), std::max(ox, ex), std::max(oy, ey)};
-        for (const OrientedRect& rect : rects) {
+        for (int k = 0; k < nearCount; ++k) {
+            const OrientedRect& rect = model->rects[static_cast<std::size_t>(near[k])];
             if (!rect.bounds().overlaps(ray))
                 continue;
             const double t = rect.rayDistance(ox, oy, dx, dy, best);
@@ -371,12 +578,13 @@ struct KheperaSim::Impl {
 };
 
 KheperaSim::KheperaSim(const World& world, const KheperaParams& params)
+    : KheperaSim(compileKheperaWorld(world), params) {}
+
+KheperaSim::KheperaSim(std::shared_ptr<const KheperaWorldModel> world, const KheperaParams& params)
     : d_(std::make_unique<Impl>()) {
-    d_->world = world;
     d_->params = params;
-    d_->buildSamples();
-    d_->rebuild();
-    d_->place(world.robotStart);
+    d_->setModel(std::move(world));
+    d_->place(d_->world().robotStart);
 }
 
 KheperaSim::~KheperaSim() = default;
@@ -388,13 +596,15 @@ KheperaSim& KheperaSim::operator=(const KheperaSim& o) {
 }
 
 void KheperaSim::setWorld(const World& world) {
-    d_->world = world;
-    d_->rebuild();
+    d_->setModel(compileKheperaWorld(world));
     d_->place(d_->pose);
 }
 
 const World& KheperaSim::world() const {
-    return d_->world;
+    return d_->world();
+}
+const std::shared_ptr<const KheperaWorldModel>& KheperaSim::worldModel() const {
+    return d_->model;
 }
 const KheperaParams& KheperaSim::params() const {
     return d_->params;
@@ -424,22 +634,12 @@ int KheperaSim::contactCount() const {
 SensorFrame KheperaSim::sense(Rng& rng) const {
     const Impl& m = *d_;
     const KheperaParams& p = m.params;
-    const double c = std::cos(m.pose.theta), s = std::sin(m.pose.theta);
+    double c = 1.0, s = 0.0;
+    m.trig(m.pose.theta, c, s);
     SensorFrame out;
-    for (int i = 0; i < kSensorCount; ++i) {
-        double value = 0.0;
-        if (p.irModel == IrModel::Michel1996) {
-            for (int ray = 0; ray < 3; ++ray) {
-                const double* values = ray == 1 ? kCentreValue : kSideValue;
-                for (int k = 0; k < 5; ++k) {
-                    const Vec2& q = m.irPoints[i][ray][k];
-                    if (m.raster.occupied(m.pose.x + c * q.x - s * q.y,
-                                          m.pose.y + s * q.x + c * q.y)) {
-                        value += values[k];
-                        break;
-                    }
-                }
-            }
+    if (p.irModel == IrModel::Michel1996) {
+        for (int i = 0; i < kSensorCount; ++i) {
+            double value = m.michelSum(i, c, s);
             if (value < kIrNoiseThreshold) {
                 value = p.sensorNoise ? static_cast<double>(rng.uniformInt(0, 6)) : 0.0;
             } else {
@@ -447,26 +647,53 @@ SensorFrame KheperaSim::sense(Rng& rng) const {
                     value *= rng.uniform(0.90, 1.10);
                 value = std::min(value, kIrMax);
             }
+            out.ir[i] = value;
+        }
+    } else {
+        // The obstacles whose box comes within range of any sensor: every ray's candidates.
+        const KheperaWorldModel& w = *m.model;
+        std::array<int, 256> nearBuf;
+        const int* near = nullptr;
+        int nearCount = 0;
+        const double reach = p.radius + kKheperaIIRange + kSkipMargin;
+        if (w.rects.size() <= nearBuf.size()) {
+            for (std::size_t k = 0; k < w.rects.size(); ++k) {
+                const Aabb& b = w.rects[k].bounds();
+                if (b.minX - m.pose.x > reach || m.pose.x - b.maxX > reach ||
+                    b.minY - m.pose.y > reach || m.pose.y - b.maxY > reach) {
+                    continue;
+                }
+                nearBuf[static_cast<std::size_t>(nearCount++)] = static_cast<int>(k);
+            }
+            near = nearBuf.data();
         } else {
+            near = w.allIndices.data();
+            nearCount = static_cast<int>(w.rects.size());
+        }
+        for (int i = 0; i < kSensorCount; ++i) {
             const SensorPose& sp = kSensorPoses[i];
-            const double sx = m.pose.x + c * sp.x - s * sp.y;
-            const double sy = m.pose.y + s * sp.x + c * sp.y;
+            const double sx = rotatedX(m.pose.x, c, s, sp.x, sp.y);
+            const double sy = rotatedY(m.pose.y, c, s, sp.x, sp.y);
             double nearest = kKheperaIIRange;
             for (int ray = -1; ray <= 1; ++ray) {
                 const double a = m.pose.theta + sp.heading + ray * 15.0 * kDeg;
-                nearest = std::min(nearest, m.rayDistance(sx, sy, std::cos(a), std::sin(a)));
+                nearest = std::min(nearest, m.rayDistance(sx, sy, std::cos(a), std::sin(a), near,
+                                                          nearCount));
             }
-            value = kheperaIIProximity(nearest);
+            double value = kheperaIIProximity(nearest);
             if (p.sensorNoise)
                 value = std::min(value * rng.uniform(0.90, 1.10), kIrMax);
+            out.ir[i] = value;
         }
-        out.ir[i] = value;
     }
+    const bool dark = m.model->litLamps.empty();
     for (int i = 0; i < kSensorCount; ++i) {
-        const SensorPose& sp = kSensorPoses[i];
-        const double sx = m.pose.x + c * sp.x - s * sp.y;
-        const double sy = m.pose.y + s * sp.x + c * sp.y;
-        double value = m.lightAt(sx, sy, m.pose.theta + sp.heading);
+        double value = kLightDark;  // = lightAt() without lit lamps
+        if (!dark) {
+            const SensorPose& sp = kSensorPoses[i];
+            value = m.lightAt(rotatedX(m.pose.x, c, s, sp.x, sp.y),
+                              rotatedY(m.pose.y, c, s, sp.x, sp.y), m.pose.theta + sp.heading);
+        }
         if (p.sensorNoise)
             value *= rng.uniform(0.95, 1.05);
         out.light[i] = value;
@@ -493,13 +720,19 @@ int KheperaSim::move(const WheelSpeeds& command, double dt, Rng& rng) {
         const Pose before = m.pose;
         const double th0 = m.pose.theta;
         const double dth = w * h;
+        double c0 = 1.0, s0 = 0.0;
+        m.trig(th0, c0, s0);
         if (std::abs(dth) < 1e-12) {
-            m.pose.x += v * h * std::cos(th0);
-            m.pose.y += v * h * std::sin(th0);
+            m.pose.x += v * h * c0;
+            m.pose.y += v * h * s0;
         } else {
             const double radius = v / w;
-            m.pose.x += radius * (std::sin(th0 + dth) - std::sin(th0));
-            m.pose.y -= radius * (std::cos(th0 + dth) - std::cos(th0));
+            const double th1 = th0 + dth;
+            const double s1 = std::sin(th1), c1 = std::cos(th1);
+            m.pose.x += radius * (s1 - s0);
+            m.pose.y -= radius * (c1 - c0);
+            // The next heading is th1 itself unless it wraps: keep its cos and sin.
+            m.rememberTrig(th1, c1, s1);
         }
         m.pose.theta = wrapAngle(th0 + dth);
         if (!m.resolve(kContactIterations)) {

@@ -43,9 +43,22 @@ constexpr double kKheperaIIRange = 0.150;
 /// Lamps farther than this (m, sensor to lamp centre) do not affect the Michel light model.
 constexpr double kLightRange = 0.250;
 
+/// The world as the simulated robot sees it: the obstacle raster of the Michel IR model with
+/// its clearance map, the exact rectangles, the Box2D shapes and the broad-phase grid. Building
+/// one costs about a millisecond for a 1 m arena; it is immutable afterwards, so one model can
+/// be shared by any number of KheperaSim in any number of threads (docs/performance.md).
+class KheperaWorldModel;
+/// Builds the model of `world` (a copy of the world is kept inside).
+std::shared_ptr<const KheperaWorldModel> compileKheperaWorld(const World& world);
+/// The world a model was built from.
+const World& worldOf(const KheperaWorldModel& model);
+
 class KheperaSim {
 public:
     KheperaSim(const World& world, const KheperaParams& params = {});
+    /// A robot in an already compiled world (shared, not copied): the cheap way to create
+    /// many robots in one world. Same behaviour as KheperaSim(worldOf(*world), params).
+    KheperaSim(std::shared_ptr<const KheperaWorldModel> world, const KheperaParams& params = {});
     ~KheperaSim();
     KheperaSim(const KheperaSim&);
     KheperaSim& operator=(const KheperaSim&);
@@ -53,6 +66,8 @@ public:
     /// Replaces the world (rebuilds the obstacle raster and collision shapes); keeps the pose.
     void setWorld(const World& world);
     const World& world() const;
+    /// The compiled world this robot moves in (shared with copies of this robot).
+    const std::shared_ptr<const KheperaWorldModel>& worldModel() const;
     const KheperaParams& params() const;
     void setParams(const KheperaParams& params);
 
@@ -64,7 +79,8 @@ public:
     /// docs/robot-model.md. With sensorNoise, draws exactly 16 variates from `rng`, in this
     /// order: IR 0..7 (Michel: uniformInt(0, 6) when the raw sum is below 7, else one
     /// uniform(0.9, 1.1); Khepera II: one uniform(0.9, 1.1)), then light 0..7 (one
-    /// uniform(0.95, 1.05) each). Without sensorNoise it draws nothing. Allocates nothing.
+    /// uniform(0.95, 1.05) each). Without sensorNoise it draws nothing. Allocates nothing and
+    /// writes nothing: concurrent sense() calls on one robot are safe.
     SensorFrame sense(Rng& rng) const;
     /// Drives for `dt` seconds at the commanded wheel speeds (m/s) with motor noise, then
     /// resolves contacts. Returns the number of obstacles (and border sides) in contact after

@@ -34,6 +34,48 @@ void ObstacleRaster::build(const World& world, double pixelSize) {
         if (ci >= 0 && cj >= 0 && ci < cols_ && cj < rows_)
             set(ci, cj);
     }
+    buildClearance();
+}
+
+void ObstacleRaster::buildClearance() {
+    // Two-pass chamfer transform with unit weights on all 8 neighbours = exact chessboard
+    // distance. Seeds: obstacle pixels 0 and, with a solid border, a frame of virtual pixels
+    // around the raster (free otherwise, i.e. kMaxClearance). The frame also spares the passes
+    // any bounds test.
+    const int cols = cols_, rows = rows_;
+    const std::size_t w = static_cast<std::size_t>(cols) + 2;
+    const std::uint8_t frame = outsideIsSolid_ ? 0 : kMaxClearance;
+    std::vector<std::uint8_t> d(w * (static_cast<std::size_t>(rows) + 2), frame);
+    for (int r = 0; r < rows; ++r) {
+        std::uint8_t* row = &d[(static_cast<std::size_t>(r) + 1) * w + 1];
+        for (int c = 0; c < cols; ++c) row[c] = pixel(c, r) ? 0 : kMaxClearance;
+    }
+    auto relax = [](std::uint8_t& v, std::uint8_t n) {
+        const int candidate = n + 1;
+        if (candidate < v)
+            v = static_cast<std::uint8_t>(candidate);
+    };
+    for (std::size_t r = 1; r <= static_cast<std::size_t>(rows); ++r) {
+        std::uint8_t* row = &d[r * w];
+        const std::uint8_t* up = row - w;
+        for (std::size_t c = 1; c <= static_cast<std::size_t>(cols); ++c) {
+            const std::uint8_t n = std::min({row[c - 1], up[c - 1], up[c], up[c + 1]});
+            relax(row[c], n);
+        }
+    }
+    for (std::size_t r = static_cast<std::size_t>(rows); r >= 1; --r) {
+        std::uint8_t* row = &d[r * w];
+        const std::uint8_t* down = row + w;
+        for (std::size_t c = static_cast<std::size_t>(cols); c >= 1; --c) {
+            const std::uint8_t n = std::min({row[c + 1], down[c + 1], down[c], down[c - 1]});
+            relax(row[c], n);
+        }
+    }
+    clearance_.resize(static_cast<std::size_t>(cols) * static_cast<std::size_t>(rows));
+    for (int r = 0; r < rows; ++r) {
+        std::copy_n(&d[(static_cast<std::size_t>(r) + 1) * w + 1], cols,
+                    &clearance_[static_cast<std::size_t>(r) * static_cast<std::size_t>(cols)]);
+    }
 }
 
 }  // namespace arbib

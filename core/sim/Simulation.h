@@ -10,12 +10,14 @@
 // contacts at the end of the move.
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "network/CompiledNetwork.h"
 #include "network/MotorDecoder.h"
 #include "network/Network.h"
 #include "robot/Khepera.h"
+#include "sim/NetworkController.h"
 #include "util/Rng.h"
 #include "world/World.h"
 
@@ -40,14 +42,13 @@ struct StepRecord {
     int collisions = 0;
 };
 
-struct SpikeEvent {
-    double timeMs;
-    int neuronId;
-};
-
 class Simulation {
 public:
     Simulation(const World& world, const Network& network, const SimulationParams& params = {});
+    /// The same in a world compiled once (compileKheperaWorld) and shared, not rebuilt: the
+    /// cheap way to create many simulations of one world, as evolution does.
+    Simulation(std::shared_ptr<const KheperaWorldModel> world, const Network& network,
+               const SimulationParams& params = {});
 
     /// Robot back to the world's start pose, network at rest, generator reseeded, counters 0.
     void reset();
@@ -63,17 +64,17 @@ public:
 
     const World& world() const { return world_; }
     const Network& network() const { return network_; }
-    const CompiledNetwork& compiled() const { return compiled_; }
-    const MotorDecoder& motors() const { return decoder_; }
+    const CompiledNetwork& compiled() const { return controller_.compiled(); }
+    const MotorDecoder& motors() const { return controller_.motors(); }
     const KheperaSim& robot() const { return robot_; }
     const SimulationParams& params() const { return params_; }
 
     const StepRecord& lastRecord() const { return last_; }
     /// Spikes emitted during the last control step (capacity reserved; no allocation per step
     /// once warmed up).
-    const std::vector<SpikeEvent>& lastSpikes() const { return spikes_; }
+    const std::vector<SpikeEvent>& lastSpikes() const { return controller_.lastSpikes(); }
     /// Motor-neuron spikes in the last control step, summed over its substeps, by MotorRole.
-    const std::array<int, 4>& lastMotorSpikes() const { return motorSpikes_; }
+    const std::array<int, 4>& lastMotorSpikes() const { return controller_.lastMotorSpikes(); }
     std::int64_t stepCount() const { return steps_; }
     double timeS() const { return static_cast<double>(steps_) * params_.controlPeriodS; }
     std::int64_t totalCollisionSteps() const { return collisionSteps_; }
@@ -83,12 +84,9 @@ private:
     Network network_;
     SimulationParams params_;
     KheperaSim robot_;
-    CompiledNetwork compiled_;
-    MotorDecoder decoder_;
+    NetworkController controller_;
     Rng rng_;
     StepRecord last_;
-    std::vector<SpikeEvent> spikes_;
-    std::array<int, 4> motorSpikes_{};
     std::int64_t steps_ = 0;
     std::int64_t collisionSteps_ = 0;
 };

@@ -6,6 +6,7 @@
 #include <QJsonObject>
 #include <QProcess>
 #include <QTemporaryDir>
+#include <QThread>
 #include <QtTest>
 #include <csignal>
 
@@ -100,22 +101,46 @@ private slots:
     }
 
     void killAndResumeEqualsUninterrupted_data() {
-        QTest::addColumn<double>("fraction");
-        for (double f : {0.15, 0.35, 0.6, 0.85})
-            QTest::newRow(qPrintable(QStringLiteral("at %1 of the job").arg(f))) << f;
+        // Kill points by progress, not by time: the first file written, then after a given
+        // generation's checkpoint of each run.
+        QTest::addColumn<QString>("run");
+        QTest::addColumn<int>("generations");
+        QTest::newRow("as soon as the job exists") << QString() << 0;
+        QTest::newRow("run 0 after generation 1") << QStringLiteral("run-00") << 1;
+        QTest::newRow("run 0 after generation 4") << QStringLiteral("run-00") << 4;
+        QTest::newRow("run 1 after generation 2") << QStringLiteral("run-01") << 2;
     }
     void killAndResumeEqualsUninterrupted() {
-        QFETCH(double, fraction);
-        const int killAfterMs = static_cast<int>(fraction * static_cast<double>(referenceMs_));
+        QFETCH(QString, run);
+        QFETCH(int, generations);
         const QString reference = tmp_.filePath(QStringLiteral("reference"));
         const QMap<QString, QByteArray> expected = snapshot(reference);
         QVERIFY(expected.size() >= 4);
 
-        const QString out = tmp_.filePath(QStringLiteral("killed-%1").arg(killAfterMs));
+        const QString out = tmp_.filePath(QStringLiteral("killed-%1-%2").arg(run).arg(generations));
         QProcess p;
         p.start(QStringLiteral(ARBIB_CLI), evolveArgs(config_, out));
         QVERIFY(p.waitForStarted());
-        QTest::qWait(killAfterMs);
+        // Poll (every 2 ms) until the kill point: `generations` data rows in the run's statistics.
+        const QString stats = out + QLatin1Char('/') + run + QStringLiteral("/stats.csv");
+        auto reached = [&] {
+            if (run.isEmpty())
+                return QFileInfo::exists(out);
+            QFile f(stats);
+            if (!f.open(QIODevice::ReadOnly))
+                return false;
+            int rows = 0;
+            for (const QByteArray& line : f.readAll().split('\n')) {
+                if (!line.isEmpty() && !line.startsWith('#') && !line.startsWith("generation"))
+                    ++rows;
+            }
+            return rows >= generations;
+        };
+        QElapsedTimer waited;
+        waited.start();
+        while (!reached() && p.state() != QProcess::NotRunning && waited.elapsed() < 120000) {
+            QThread::msleep(2);
+        }
         QVERIFY2(p.state() != QProcess::NotRunning, "the job ended before it could be killed");
         ::kill(static_cast<pid_t>(p.processId()), SIGKILL);
         QVERIFY(p.waitForFinished(10000));

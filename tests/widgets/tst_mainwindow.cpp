@@ -131,7 +131,7 @@ void TestMainWindow::choosingAWorldResets() {
 
 void TestMainWindow::grabIsNotBlank() {
     MainWindow w(builtinWorld(QStringLiteral("lamps")), avoider());
-    w.resize(1000, 700);
+    w.resize(1400, 900);  // the default size: four docks around the arena
     w.show();
     for (int i = 0; i < 5; ++i) w.stepOnce();
     const QImage image = w.grab().toImage();

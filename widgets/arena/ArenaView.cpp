@@ -89,7 +89,7 @@ void ArenaView::setWorld(const World& world) {
         QPolygonF outline;
         for (const auto& [u, v] : {std::pair{-hl, -hw}, {hl, -hw}, {hl, hw}, {-hl, hw}})
             outline << QPointF(o.x + c * u - s * v, o.y + s * u + c * v);
-        obstacles_.push_back({o.kind, o.lampOn, QPointF(o.x, o.y), outline});
+        obstacles_.push_back({o.id, o.kind, o.lampOn, QPointF(o.x, o.y), outline});
     }
     if (fitMode_)
         fitToWindow();
@@ -133,6 +133,23 @@ void ArenaView::setSensorLabelsVisible(bool on) {
     update();
 }
 
+void ArenaView::setSensorDisplay(SensorDisplay display) {
+    display_ = display;
+    update();
+}
+
+void ArenaView::setEditing(bool on) {
+    editing_ = on;
+    editDragging_ = false;
+    setCursor(on ? Qt::CrossCursor : Qt::ArrowCursor);
+    update();
+}
+
+void ArenaView::setSelectedObject(int id) {
+    selected_ = id;
+    update();
+}
+
 void ArenaView::setTrailVisible(bool on) {
     showTrail_ = on;
     update();
@@ -160,7 +177,7 @@ void ArenaView::paintEvent(QPaintEvent*) {
         paintTrail(p);
     paintRobot(p);
     p.resetTransform();
-    if (showLabels_)
+    if (showLabels_ && display_ != SensorDisplay::None)
         paintSensorLabels(p);
 }
 
@@ -200,6 +217,13 @@ void ArenaView::paintObstacles(QPainter& p) const {
         p.setPen(cosmeticPen(fill.darker(150), 1.0));
         p.setBrush(fill);
         p.drawPolygon(o.outline);
+        if (o.id == selected_ && selected_ != 0) {
+            QPen sel = cosmeticPen(QColor(20, 60, 220), 2.5);
+            sel.setStyle(Qt::DashLine);
+            p.setPen(sel);
+            p.setBrush(Qt::NoBrush);
+            p.drawPolygon(o.outline);
+        }
     }
 }
 
@@ -269,8 +293,7 @@ void ArenaView::paintSensorLabels(QPainter& p) const {
 
     // Each label (IR value over light value) sits on a ring just beyond the rays, in the
     // direction of its sensor; neighbours closer than a label's width are pushed apart.
-    const double ringPx =
-        (robotRadius_ + kRayLengthM) * scale_ + 0.5 * std::hypot(w, 2.0 * h) + 2.0;
+    const double ringPx = (robotRadius_ + kRayLengthM) * scale_ + 0.5 * std::hypot(w, h) + 2.0;
     std::array<double, kSensorCount> angle{};
     for (int i = 0; i < kSensorCount; ++i) {
         const SensorPose sp = sensorPose(i);
@@ -300,16 +323,15 @@ void ArenaView::paintSensorLabels(QPainter& p) const {
     for (int i = 0; i < kSensorCount; ++i) {
         // World angles turn clockwise on screen: the view's y axis points down.
         const QPointF at = centre + ringPx * QPointF(std::cos(angle[i]), -std::sin(angle[i]));
-        const QString ir = QString::number(snapshot_.sensors.ir[i], 'f', 0);
-        const QString light = QString::number(snapshot_.sensors.light[i], 'f', 0);
-        const QRectF box(at.x() - w / 2.0, at.y() - h, w, 2.0 * h);
+        const bool distance = display_ == SensorDisplay::Distance;
+        const QString text = QString::number(
+            distance ? snapshot_.sensors.ir[i] : snapshot_.sensors.light[i], 'f', 0);
+        const QRectF box(at.x() - w / 2.0, at.y() - h / 2.0, w, h);
         p.setPen(Qt::NoPen);
         p.setBrush(QColor(255, 255, 255, 210));
         p.drawRoundedRect(box, 3.0, 3.0);
-        p.setPen(irColor(snapshot_.sensors.ir[i]).darker(150));
-        p.drawText(QRectF(box.left(), box.top(), w, h), Qt::AlignCenter, ir);
-        p.setPen(QColor(150, 110, 0));
-        p.drawText(QRectF(box.left(), box.top() + h, w, h), Qt::AlignCenter, light);
+        p.setPen(distance ? irColor(snapshot_.sensors.ir[i]).darker(150) : QColor(150, 110, 0));
+        p.drawText(box, Qt::AlignCenter, text);
     }
 }
 
@@ -332,7 +354,13 @@ void ArenaView::wheelEvent(QWheelEvent* event) {
 }
 
 void ArenaView::mousePressEvent(QMouseEvent* event) {
-    if (event->button() == Qt::LeftButton) {
+    if (editing_ && event->button() == Qt::LeftButton) {
+        editDragging_ = true;
+        emit worldPressed(mapToWorld(event->position()), event->modifiers());
+        event->accept();
+        return;
+    }
+    if (event->button() == (editing_ ? Qt::RightButton : Qt::LeftButton)) {
         dragging_ = true;
         dragLast_ = event->position();
         setCursor(Qt::ClosedHandCursor);
@@ -343,6 +371,11 @@ void ArenaView::mousePressEvent(QMouseEvent* event) {
 }
 
 void ArenaView::mouseMoveEvent(QMouseEvent* event) {
+    if (editDragging_) {
+        emit worldDragged(mapToWorld(event->position()));
+        event->accept();
+        return;
+    }
     if (!dragging_) {
         QWidget::mouseMoveEvent(event);
         return;
@@ -355,9 +388,15 @@ void ArenaView::mouseMoveEvent(QMouseEvent* event) {
 }
 
 void ArenaView::mouseReleaseEvent(QMouseEvent* event) {
-    if (dragging_ && event->button() == Qt::LeftButton) {
+    if (editDragging_ && event->button() == Qt::LeftButton) {
+        editDragging_ = false;
+        emit worldReleased(mapToWorld(event->position()));
+        event->accept();
+        return;
+    }
+    if (dragging_ && event->button() == (editing_ ? Qt::RightButton : Qt::LeftButton)) {
         dragging_ = false;
-        unsetCursor();
+        setCursor(editing_ ? Qt::CrossCursor : Qt::ArrowCursor);
         event->accept();
         return;
     }
@@ -365,6 +404,11 @@ void ArenaView::mouseReleaseEvent(QMouseEvent* event) {
 }
 
 void ArenaView::mouseDoubleClickEvent(QMouseEvent* event) {
+    if (editing_ && event->button() == Qt::LeftButton) {
+        emit worldDoubleClicked(mapToWorld(event->position()));
+        event->accept();
+        return;
+    }
     if (event->button() == Qt::LeftButton) {
         fitToWindow();
         event->accept();

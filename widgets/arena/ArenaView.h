@@ -21,10 +21,14 @@ namespace arbib {
 ///
 /// Interaction: the mouse wheel zooms about the cursor, dragging with the left button pans;
 /// while the user has not zoomed or panned the view fits the arena to the widget on every
-/// resize (fitToWindow() returns to that mode).
+/// resize (fitToWindow() returns to that mode). In editing mode the left button is the world
+/// editor's (worldPressed/Dragged/Released in world coordinates) and the right button pans.
 class ArenaView : public QWidget {
     Q_OBJECT
 public:
+    /// What the labels around the robot show (Michel's sensor display toggle).
+    enum class SensorDisplay { Distance, Light, None };
+
     explicit ArenaView(QWidget* parent = nullptr);
 
     /// The obstacles to draw; cached as polygons here, once per world.
@@ -51,7 +55,22 @@ public slots:
     /// Multiplies the zoom by `factor` about the widget point `anchor` (it stays put).
     void zoomBy(double factor, const QPointF& anchor);
     void setSensorLabelsVisible(bool on);
+    void setSensorDisplay(arbib::ArenaView::SensorDisplay display);
     void setTrailVisible(bool on);
+    void setEditing(bool on);
+    /// The object drawn highlighted (0 = none).
+    void setSelectedObject(int id);
+
+public:
+    SensorDisplay sensorDisplay() const { return display_; }
+    bool isEditing() const { return editing_; }
+    int selectedObject() const { return selected_; }
+
+signals:
+    void worldPressed(const QPointF& world, Qt::KeyboardModifiers modifiers);
+    void worldDragged(const QPointF& world);
+    void worldReleased(const QPointF& world);
+    void worldDoubleClicked(const QPointF& world);
 
 protected:
     void paintEvent(QPaintEvent* event) override;
@@ -64,6 +83,7 @@ protected:
 
 private:
     struct Obstacle {
+        int id;
         ObjectKind kind;
         bool lampOn;
         QPointF centre;
@@ -94,6 +114,10 @@ private:
     QPointF dragLast_;
     bool showLabels_ = true;
     bool showTrail_ = true;
+    SensorDisplay display_ = SensorDisplay::Distance;
+    bool editing_ = false;
+    bool editDragging_ = false;
+    int selected_ = 0;
 };
 
 }  // namespace arbib

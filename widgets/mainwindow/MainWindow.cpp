@@ -1,7 +1,9 @@
 #include "mainwindow/MainWindow.h"
 
 #include <QAction>
+#include <QActionGroup>
 #include <QApplication>
+#include <QCloseEvent>
 #include <QComboBox>
 #include <QDockWidget>
 #include <QFileDialog>
@@ -9,38 +11,93 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QScreen>
 #include <QScrollArea>
+#include <QSettings>
 #include <QStatusBar>
 #include <QStyle>
 #include <QToolBar>
+#include <QUndoGroup>
+#include <QUndoStack>
 
 #include "arena/ArenaView.h"
-#include "network/NetworkJson.h"
+#include "evolution/EvolutionPanel.h"
+#include "network/DiagramScene.h"
+#include "network/NetworkDocument.h"
+#include "network/NetworkEditor.h"
+#include "plots/LivePlots.h"
 #include "robot/RobotPanel.h"
 #include "sim/SimulationRunner.h"
 #include "util/InputError.h"
 #include "world/BuiltinWorlds.h"
+#include "world/WorldDocument.h"
+#include "world/WorldEditor.h"
+#include "world/WorldJson.h"
 
 namespace arbib {
+
+namespace {
+constexpr int kMaxRecent = 8;
+constexpr int kWatchIntervalMs = 4000;
+const QString kRecentNetworks = QStringLiteral("recent/networks");
+const QString kRecentWorlds = QStringLiteral("recent/worlds");
+}  // namespace
 
 MainWindow::MainWindow(const World& world, const Network& network, QWidget* parent)
     : QMainWindow(parent),
       runner_(new SimulationRunner(world, network, SimulationParams{}, this)),
       arena_(new ArenaView(this)),
-      panel_(new RobotPanel) {
+      panel_(new RobotPanel),
+      netDoc_(new NetworkDocument(this)),
+      worldDoc_(new WorldDocument(this)),
+      undoGroup_(new QUndoGroup(this)) {
     setObjectName(QStringLiteral("MainWindow"));
     setCentralWidget(arena_);
+    setDockNestingEnabled(true);
     arena_->setWorld(runner_->simulation().world());
     worldName_ = world.name;
+    netDoc_->reset(network);
+    worldDoc_->reset(world);
+    netEditor_ = new NetworkEditor(netDoc_);
+    worldEditor_ = new WorldEditor(worldDoc_, arena_, this);
+    plots_ = new LivePlots;
+    evolution_ = new EvolutionPanel;
+    plots_->setNetwork(network);
+    undoGroup_->addStack(netDoc_->undoStack());
+    undoGroup_->addStack(worldDoc_->undoStack());
+    undoGroup_->setActiveStack(netDoc_->undoStack());
 
     createActions();
-    createToolBar();
-    createDock();
+    createToolBars();
+    createDocks();
     createStatusBar();
 
     connect(runner_, &SimulationRunner::snapshotReady, this, &MainWindow::showSnapshot);
+    connect(runner_, &SimulationRunner::activityReady, this, &MainWindow::showActivity);
     connect(runner_, &SimulationRunner::runningChanged, this, &MainWindow::runningChanged);
     connect(runner_, &SimulationRunner::worldChanged, this, &MainWindow::showWorld);
+    connect(netDoc_, &NetworkDocument::networkChanged, this, [this](NetworkDocument::Change c) {
+        if (c != NetworkDocument::Change::Layout)
+            documentNetworkChanged();
+    });
+    connect(netDoc_, &NetworkDocument::modifiedChanged, this, &MainWindow::updateTitle);
+    connect(netDoc_, &NetworkDocument::filePathChanged, this, [this](const QString& path) {
+        setNetworkSourceName(QFileInfo(path).fileName());
+    });
+    connect(netEditor_, &NetworkEditor::fileUsed, this,
+            [this](const QString& path) { addRecent(kRecentNetworks, path); });
+    // The stack last changed is the one Edit > Undo works on.
+    connect(netDoc_->undoStack(), &QUndoStack::indexChanged, this,
+            [this] { undoGroup_->setActiveStack(netDoc_->undoStack()); });
+    connect(worldDoc_->undoStack(), &QUndoStack::indexChanged, this,
+            [this] { undoGroup_->setActiveStack(worldDoc_->undoStack()); });
+    connect(worldDoc_, &WorldDocument::objectsEdited, runner_, &SimulationRunner::editWorld);
+    connect(worldDoc_, &WorldDocument::robotStartEdited, runner_, &SimulationRunner::setPose);
+    connect(worldDoc_, &WorldDocument::replaced, runner_, &SimulationRunner::setWorld);
+    connect(evolution_, &EvolutionPanel::watchBest, this, &MainWindow::watchEvolutionBest);
+    watchTimer_.setInterval(kWatchIntervalMs);
+    connect(&watchTimer_, &QTimer::timeout, this, &MainWindow::applyPendingBest);
+    connect(evolution_, &EvolutionPanel::loadIntoEditor, this, &MainWindow::loadIntoEditor);
 
     const int builtin = worldBox_->findData(world.name);
     if (builtin >= 0) {
@@ -52,7 +109,8 @@ MainWindow::MainWindow(const World& world, const Network& network, QWidget* pare
     showSnapshot(runner_->snapshot());
     runningChanged(false);
     updateTitle();
-    resize(1100, 760);
+    resize(1400, 900);
+    netEditor_->fitDiagram();
 }
 
 MainWindow::~MainWindow() = default;
@@ -84,6 +142,8 @@ void MainWindow::createActions() {
     openWorldAction_ =
         new QAction(st->standardIcon(QStyle::SP_DirOpenIcon), tr("Open &World..."), this);
     openWorldAction_->setShortcut(Qt::CTRL | Qt::SHIFT | Qt::Key_O);
+    openWorldAction_->setToolTip(tr("Open an ARBIB world (.json) or import a Khepera Simulator "
+                                    "world (.world)"));
     connect(openWorldAction_, &QAction::triggered, this, &MainWindow::chooseWorldFile);
 
     auto* quit = new QAction(tr("&Quit"), this);
@@ -94,10 +154,11 @@ void MainWindow::createActions() {
     fitAction_->setShortcut(Qt::CTRL | Qt::Key_0);
     connect(fitAction_, &QAction::triggered, arena_, &ArenaView::fitToWindow);
 
-    labelsAction_ = new QAction(tr("Show Sensor &Values"), this);
-    labelsAction_->setCheckable(true);
-    labelsAction_->setChecked(true);
-    connect(labelsAction_, &QAction::toggled, arena_, &ArenaView::setSensorLabelsVisible);
+    sensorDisplayAction_ = new QAction(this);
+    sensorDisplayAction_->setObjectName(QStringLiteral("sensorDisplayAction"));
+    sensorDisplayAction_->setShortcut(Qt::Key_D);
+    connect(sensorDisplayAction_, &QAction::triggered, this, &MainWindow::cycleSensorDisplay);
+    updateSensorDisplayAction();
 
     trailAction_ = new QAction(tr("Show &Trail"), this);
     trailAction_->setCheckable(true);
@@ -105,21 +166,50 @@ void MainWindow::createActions() {
     connect(trailAction_, &QAction::toggled, arena_, &ArenaView::setTrailVisible);
 
     QMenu* file = menuBar()->addMenu(tr("&File"));
+    file->addAction(netEditor_->newAction());
     file->addAction(openNetworkAction_);
+    file->addAction(netEditor_->saveAction());
+    file->addAction(netEditor_->saveAsAction());
+    file->addAction(netEditor_->exportAction());
+    file->addSeparator();
+    auto* newWorldAction = file->addAction(tr("New &World"));
+    connect(newWorldAction, &QAction::triggered, this, &MainWindow::newWorld);
     file->addAction(openWorldAction_);
+    auto* saveWorldAction = file->addAction(tr("Save World"));
+    connect(saveWorldAction, &QAction::triggered, this, &MainWindow::saveWorld);
+    auto* saveWorldAsAction = file->addAction(tr("Save World As…"));
+    connect(saveWorldAsAction, &QAction::triggered, this, &MainWindow::saveWorldAs);
+    file->addSeparator();
+    recentMenu_ = file->addMenu(tr("Open &Recent"));
+    rebuildRecentMenu();
     file->addSeparator();
     file->addAction(quit);
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    QAction* undo = undoGroup_->createUndoAction(this, tr("&Undo"));
+    undo->setShortcut(QKeySequence::Undo);
+    QAction* redo = undoGroup_->createRedoAction(this, tr("&Redo"));
+    redo->setShortcut(QKeySequence::Redo);
+    edit->addAction(undo);
+    edit->addAction(redo);
+    edit->addSeparator();
+    QAction* autoLayout = edit->addAction(tr("Automatic &Layout of the Diagram"));
+    connect(autoLayout, &QAction::triggered, netEditor_->scene(), &DiagramScene::autoLayout);
 
     QMenu* sim = menuBar()->addMenu(tr("&Simulation"));
     sim->addAction(runAction_);
     sim->addAction(stepAction_);
     sim->addAction(resetAction_);
 
-    QMenu* view = menuBar()->addMenu(tr("&View"));
-    view->setObjectName(QStringLiteral("viewMenu"));
-    view->addAction(fitAction_);
-    view->addAction(labelsAction_);
-    view->addAction(trailAction_);
+    QMenu* world = menuBar()->addMenu(tr("&World"));
+    worldEditor_->addActionsTo(world);
+
+    viewMenu_ = menuBar()->addMenu(tr("&View"));
+    viewMenu_->setObjectName(QStringLiteral("viewMenu"));
+    viewMenu_->addAction(fitAction_);
+    viewMenu_->addAction(sensorDisplayAction_);
+    viewMenu_->addAction(trailAction_);
+    createLanguageMenu(viewMenu_);
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     auto* aboutAction = new QAction(tr("&About ARBIB Workbench"), this);
@@ -127,7 +217,29 @@ void MainWindow::createActions() {
     help->addAction(aboutAction);
 }
 
-void MainWindow::createToolBar() {
+void MainWindow::createLanguageMenu(QMenu* view) {
+    QMenu* language = view->addMenu(tr("&Language"));
+    auto* group = new QActionGroup(this);
+    const QString current = QSettings().value(QStringLiteral("language")).toString();
+    const std::pair<QString, QString> choices[] = {{QString(), tr("System Default")},
+                                                   {QStringLiteral("en"), QStringLiteral("English")},
+                                                   {QStringLiteral("fr"), QStringLiteral("Français")},
+                                                   {QStringLiteral("de"), QStringLiteral("Deutsch")}};
+    for (const auto& [code, name] : choices) {
+        QAction* a = language->addAction(name);
+        a->setCheckable(true);
+        a->setChecked(code == current);
+        group->addAction(a);
+        const QString chosen = code;
+        connect(a, &QAction::triggered, this, [this, chosen] {
+            QSettings().setValue(QStringLiteral("language"), chosen);
+            QMessageBox::information(this, tr("Language"),
+                                     tr("The language changes when the workbench is restarted."));
+        });
+    }
+}
+
+void MainWindow::createToolBars() {
     QToolBar* bar = addToolBar(tr("Simulation"));
     bar->setObjectName(QStringLiteral("simulationToolBar"));
     bar->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
@@ -149,6 +261,8 @@ void MainWindow::createToolBar() {
     connect(speedBox_, &QComboBox::currentIndexChanged, this, &MainWindow::speedChosen);
     bar->addWidget(speedBox_);
     bar->addSeparator();
+    bar->addAction(sensorDisplayAction_);
+    bar->addSeparator();
 
     bar->addWidget(new QLabel(tr(" World "), bar));
     worldBox_ = new QComboBox(bar);
@@ -161,21 +275,40 @@ void MainWindow::createToolBar() {
     bar->addAction(openWorldAction_);
     bar->addSeparator();
     bar->addAction(openNetworkAction_);
+
+    addToolBarBreak();
+    QToolBar* worldBar = addToolBar(tr("World Editor"));
+    worldBar->setObjectName(QStringLiteral("worldToolBar"));
+    worldEditor_->addActionsTo(worldBar);
 }
 
-void MainWindow::createDock() {
-    auto* dock = new QDockWidget(tr("Robot"), this);
-    dock->setObjectName(QStringLiteral("robotDock"));
-    auto* scroll = new QScrollArea(dock);
+void MainWindow::createDocks() {
+    auto makeDock = [this](const QString& title, const char* name, QWidget* content,
+                           Qt::DockWidgetArea area) {
+        auto* dock = new QDockWidget(title, this);
+        dock->setObjectName(QString::fromLatin1(name));
+        dock->setWidget(content);
+        addDockWidget(area, dock);
+        return dock;
+    };
+    auto* scroll = new QScrollArea;
     scroll->setWidgetResizable(true);
     scroll->setFrameShape(QFrame::NoFrame);
     scroll->setWidget(panel_);
-    dock->setWidget(scroll);
-    addDockWidget(Qt::RightDockWidgetArea, dock);
-    if (QMenu* view = menuBar()->findChild<QMenu*>(QStringLiteral("viewMenu"))) {
-        view->addSeparator();
-        view->addAction(dock->toggleViewAction());
-    }
+    QDockWidget* evolution =
+        makeDock(tr("Evolution"), "evolutionDock", evolution_, Qt::LeftDockWidgetArea);
+    evolution_->setMinimumWidth(300);
+    QDockWidget* robot = makeDock(tr("Robot"), "robotDock", scroll, Qt::RightDockWidgetArea);
+    QDockWidget* network =
+        makeDock(tr("Network"), "networkDock", netEditor_, Qt::BottomDockWidgetArea);
+    QDockWidget* plots = makeDock(tr("Plots"), "plotsDock", plots_, Qt::BottomDockWidgetArea);
+    splitDockWidget(network, plots, Qt::Horizontal);
+    resizeDocks({evolution, robot}, {320, 210}, Qt::Horizontal);
+    resizeDocks({network, plots}, {560, 520}, Qt::Horizontal);
+    resizeDocks({network}, {330}, Qt::Vertical);
+    viewMenu_->addSeparator();
+    for (QDockWidget* d : {network, plots, evolution, robot})
+        viewMenu_->addAction(d->toggleViewAction());
 }
 
 void MainWindow::createStatusBar() {
@@ -186,22 +319,52 @@ void MainWindow::createStatusBar() {
         statusBar()->addPermanentWidget(label);
         return label;
     };
+    sourceLabel_ = makeLabel("sourceLabel");
     stateLabel_ = makeLabel("stateLabel");
     stepLabel_ = makeLabel("stepLabel");
     timeLabel_ = makeLabel("timeLabel");
     collisionLabel_ = makeLabel("collisionLabel");
+    sourceLabel_->setText(tr("Running: the edited network"));
+}
+
+void MainWindow::documentNetworkChanged() {
+    runner_->setNetwork(netDoc_->network());
+    plots_->setNetwork(netDoc_->network());
+    sourceLabel_->setText(tr("Running: the edited network"));
+}
+
+void MainWindow::watchEvolutionBest(const Network& best, const QString& label) {
+    // Generations can come several times a second: the robot switches to the newest best at
+    // most every kWatchIntervalMs, so each one drives long enough to be seen.
+    pendingBest_ = best;
+    pendingBestLabel_ = label;
+    if (!watchTimer_.isActive()) {
+        applyPendingBest();
+        watchTimer_.start();
+    }
+}
+
+void MainWindow::applyPendingBest() {
+    if (pendingBestLabel_.isEmpty()) {
+        watchTimer_.stop();
+        return;
+    }
+    runner_->setNetwork(pendingBest_);
+    plots_->setNetwork(pendingBest_);
+    sourceLabel_->setText(tr("Running: %1").arg(pendingBestLabel_));
+    pendingBestLabel_.clear();
+}
+
+void MainWindow::loadIntoEditor(const Network& net, const QString& path) {
+    netDoc_->reset(net, path);
+    netEditor_->fitDiagram();
+    statusBar()->showMessage(tr("Network loaded from %1").arg(path), 5000);
 }
 
 bool MainWindow::openNetwork(const QString& path) {
-    try {
-        const Network net = readNetworkFile(path);
-        runner_->setNetwork(net);
-    } catch (const InputError& e) {
-        QMessageBox::critical(this, tr("Cannot open the network"), e.message());
-        return false;
-    } catch (const std::exception& e) {
-        QMessageBox::critical(this, tr("Cannot open the network"),
-                              tr("%1: %2").arg(path, QString::fromLocal8Bit(e.what())));
+    QString error;
+    if (!netEditor_->openFile(path, &error)) {
+        QMessageBox::critical(this, tr("Cannot open the network"), error);
         return false;
     }
     setNetworkSourceName(QFileInfo(path).fileName());
@@ -221,9 +384,46 @@ bool MainWindow::openWorld(const QString& nameOrPath) {
     const bool builtin = builtinWorldNames().contains(nameOrPath);
     const QString label = builtin ? nameOrPath : QFileInfo(nameOrPath).fileName();
     worldName_ = label;
-    runner_->setWorld(world);
+    const bool json = !builtin && nameOrPath.endsWith(QStringLiteral(".json"), Qt::CaseInsensitive);
+    worldDoc_->reset(world, json ? nameOrPath : QString());
     selectWorldInChooser(label, nameOrPath);
+    if (!builtin)
+        addRecent(kRecentWorlds, nameOrPath);
     updateTitle();
+    return true;
+}
+
+void MainWindow::newWorld() {
+    World w;
+    w.name = tr("untitled");
+    worldName_ = w.name;
+    worldDoc_->reset(w);
+    selectWorldInChooser(w.name, QString());
+    updateTitle();
+}
+
+bool MainWindow::saveWorld() {
+    if (worldDoc_->filePath().isEmpty())
+        return saveWorldAs();
+    try {
+        writeWorldFile(worldDoc_->filePath(), worldDoc_->world());
+    } catch (const InputError& e) {
+        QMessageBox::critical(this, tr("Cannot save the world"), e.message());
+        return false;
+    }
+    worldDoc_->markSaved();
+    return true;
+}
+
+bool MainWindow::saveWorldAs() {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save World"), worldName_ + QStringLiteral(".json"),
+                                                      tr("ARBIB worlds (*.json)"));
+    if (path.isEmpty())
+        return false;
+    worldDoc_->setFilePath(path);
+    if (!saveWorld())
+        return false;
+    addRecent(kRecentWorlds, path);
     return true;
 }
 
@@ -251,6 +451,25 @@ void MainWindow::stepOnce() {
 }
 void MainWindow::reset() {
     runner_->reset();
+}
+
+void MainWindow::cycleSensorDisplay() {
+    using D = ArenaView::SensorDisplay;
+    const D next = arena_->sensorDisplay() == D::Distance ? D::Light
+                   : arena_->sensorDisplay() == D::Light  ? D::None
+                                                          : D::Distance;
+    arena_->setSensorDisplay(next);
+    updateSensorDisplayAction();
+}
+
+void MainWindow::updateSensorDisplayAction() {
+    using D = ArenaView::SensorDisplay;
+    const D d = arena_->sensorDisplay();
+    sensorDisplayAction_->setText(d == D::Distance ? tr("Sensors: Distance")
+                                  : d == D::Light  ? tr("Sensors: Light")
+                                                   : tr("Sensors: None"));
+    sensorDisplayAction_->setToolTip(
+        tr("What the labels around the robot show: IR distance, ambient light or nothing (D)"));
 }
 
 void MainWindow::chooseNetworkFile() {
@@ -289,6 +508,16 @@ void MainWindow::showSnapshot(const ArenaSnapshot& s) {
                                  : tr("Collisions: %1 steps").arg(s.collisionSteps));
 }
 
+void MainWindow::showActivity(const ActivityFrame& frame) {
+    plots_->addFrame(frame);
+    std::vector<int> fired;
+    fired.reserve(frame.spikes.size());
+    for (const SpikeEvent& s : frame.spikes) fired.push_back(s.neuronId);
+    std::sort(fired.begin(), fired.end());
+    fired.erase(std::unique(fired.begin(), fired.end()), fired.end());
+    netEditor_->scene()->setActivity(fired);
+}
+
 void MainWindow::runningChanged(bool running) {
     const QSignalBlocker block(runAction_);
     runAction_->setChecked(running);
@@ -308,7 +537,83 @@ void MainWindow::updateTitle() {
         title += tr(" — world %1").arg(worldName_);
     if (!networkName_.isEmpty())
         title += tr(" — network %1").arg(networkName_);
+    if (netDoc_->isModified())
+        title += QStringLiteral(" *");
     setWindowTitle(title);
+}
+
+void MainWindow::addRecent(const QString& key, const QString& path) {
+    QStringList& list = key == kRecentNetworks ? recentNetworks_ : recentWorlds_;
+    const QString absolute = QFileInfo(path).absoluteFilePath();
+    list.removeAll(absolute);
+    list.prepend(absolute);
+    while (list.size() > kMaxRecent) list.removeLast();
+    rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu() {
+    recentMenu_->clear();
+    for (const QString& path : std::as_const(recentNetworks_)) {
+        QAction* a = recentMenu_->addAction(tr("Network: %1").arg(QFileInfo(path).fileName()));
+        a->setToolTip(path);
+        connect(a, &QAction::triggered, this, [this, path] { openNetwork(path); });
+    }
+    if (!recentNetworks_.isEmpty() && !recentWorlds_.isEmpty())
+        recentMenu_->addSeparator();
+    for (const QString& path : std::as_const(recentWorlds_)) {
+        QAction* a = recentMenu_->addAction(tr("World: %1").arg(QFileInfo(path).fileName()));
+        a->setToolTip(path);
+        connect(a, &QAction::triggered, this, [this, path] { openWorld(path); });
+    }
+    recentMenu_->setEnabled(!recentMenu_->isEmpty());
+}
+
+void MainWindow::restoreSettings() {
+    settingsRestored_ = true;
+    QSettings s;
+    if (!restoreGeometry(s.value(QStringLiteral("window/geometry")).toByteArray()) && screen())
+        resize((screen()->availableSize() * 0.96).boundedTo(QSize(1800, 1100)));
+    restoreState(s.value(QStringLiteral("window/state")).toByteArray());
+    recentNetworks_ = s.value(kRecentNetworks).toStringList();
+    recentWorlds_ = s.value(kRecentWorlds).toStringList();
+    rebuildRecentMenu();
+    const int speed = speedBox_->findData(s.value(QStringLiteral("view/speed"), 1.0).toDouble());
+    if (speed >= 0)
+        speedBox_->setCurrentIndex(speed);
+    trailAction_->setChecked(s.value(QStringLiteral("view/trail"), true).toBool());
+    const int display = s.value(QStringLiteral("view/sensorDisplay"), 0).toInt();
+    arena_->setSensorDisplay(static_cast<ArenaView::SensorDisplay>(std::clamp(display, 0, 2)));
+    updateSensorDisplayAction();
+    const QString outBase = s.value(QStringLiteral("evolution/outputDirectory")).toString();
+    if (!outBase.isEmpty())
+        evolution_->setOutputDirectory(outBase);
+}
+
+void MainWindow::saveSettings() const {
+    QSettings s;
+    s.setValue(QStringLiteral("window/geometry"), saveGeometry());
+    s.setValue(QStringLiteral("window/state"), saveState());
+    s.setValue(kRecentNetworks, recentNetworks_);
+    s.setValue(kRecentWorlds, recentWorlds_);
+    s.setValue(QStringLiteral("view/speed"), speedBox_->currentData());
+    s.setValue(QStringLiteral("view/trail"), trailAction_->isChecked());
+    s.setValue(QStringLiteral("view/sensorDisplay"), static_cast<int>(arena_->sensorDisplay()));
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    if (netDoc_->isModified()) {
+        const auto answer = QMessageBox::question(
+            this, tr("Unsaved network"),
+            tr("The network has unsaved changes. Save them before quitting?"),
+            QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+        if (answer == QMessageBox::Cancel || (answer == QMessageBox::Save && !netEditor_->save())) {
+            event->ignore();
+            return;
+        }
+    }
+    if (settingsRestored_)
+        saveSettings();
+    event->accept();
 }
 
 void MainWindow::about() {

@@ -1,5 +1,6 @@
 #include "sim/SimulationRunner.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace arbib {
@@ -12,6 +13,9 @@ constexpr int kClockCheckEvery = 16;       // steps between two reads of the clo
 constexpr double kTrailSpacingM = 0.002;   // a trail point every 2 mm travelled
 constexpr qsizetype kTrailMax = 20000;
 constexpr qsizetype kTrailDrop = 5000;  // dropped from the front when kTrailMax is reached
+constexpr std::size_t kMaxSpikesPerFrame = 50000;
+constexpr std::size_t kMaxSamplesPerFrame = 2000;
+constexpr int kFastSampleEvery = 50;  // "as fast as possible": one sample per 50 steps
 }  // namespace
 
 SimulationRunner::SimulationRunner(const World& world, const Network& network,
@@ -23,6 +27,7 @@ SimulationRunner::SimulationRunner(const World& world, const Network& network,
     const Pose start = sim_->robot().pose();
     trail_.append(QPointF(start.x, start.y));
     publishClock_.start();
+    restartActivity();
 }
 
 SimulationRunner::~SimulationRunner() = default;
@@ -63,6 +68,7 @@ void SimulationRunner::setRunning(bool running) {
 
 void SimulationRunner::setSpeed(double factor) {
     speed_ = factor > 0.0 ? factor : kAsFastAsPossible;
+    sampleEvery_ = speed_ > 0.0 ? std::max(1, static_cast<int>(std::lround(speed_))) : kFastSampleEvery;
     timer_.setInterval(speed_ > 0.0 ? kRealTimeIntervalMs : 0);
     restartClock();
 }
@@ -79,13 +85,50 @@ void SimulationRunner::reset() {
     const Pose start = sim_->robot().pose();
     trail_.append(QPointF(start.x, start.y));
     restartClock();
+    restartActivity();
     publish();
 }
 
 void SimulationRunner::setNetwork(const Network& network) {
+    publish();  // the activity so far belongs to the old network's neurons
     sim_->setNetwork(network);
     restartClock();
+    restartActivity();
     publish();
+}
+
+void SimulationRunner::editWorld(const World& world) {
+    sim_->setWorld(world);
+    emit worldChanged(sim_->world());
+    publish();
+}
+
+void SimulationRunner::setPose(const Pose& pose) {
+    sim_->setPose(pose);
+    trail_.append(QPointF(pose.x, pose.y));
+    publish();
+}
+
+void SimulationRunner::restartActivity() {
+    activity_ = ActivityFrame();
+    activity_.restarted = true;
+    const CompiledNetwork& net = sim_->compiled();
+    activity_.neuronIds.reserve(static_cast<std::size_t>(net.size()));
+    for (int i = 0; i < net.size(); ++i) activity_.neuronIds.push_back(net.neuronId(i));
+}
+
+void SimulationRunner::record() {
+    const std::vector<SpikeEvent>& spikes = sim_->lastSpikes();
+    if (activity_.spikes.size() + spikes.size() <= kMaxSpikesPerFrame)
+        activity_.spikes.insert(activity_.spikes.end(), spikes.begin(), spikes.end());
+    if (sim_->stepCount() % sampleEvery_ != 0 ||
+        activity_.sampleTimeS.size() >= kMaxSamplesPerFrame)
+        return;
+    const CompiledNetwork& net = sim_->compiled();
+    activity_.sampleTimeS.push_back(sim_->timeS());
+    for (int i = 0; i < net.size(); ++i) activity_.potentialsMv.push_back(net.potential(i));
+    activity_.sensors.push_back(sim_->lastRecord().sensors);
+    activity_.speeds.push_back(sim_->lastRecord().speeds);
 }
 
 void SimulationRunner::setWorld(const World& world) {
@@ -126,6 +169,7 @@ void SimulationRunner::tick() {
 
 void SimulationRunner::advance() {
     sim_->step();
+    record();
     const Pose& pose = sim_->robot().pose();
     const QPointF at(pose.x, pose.y);
     if (trail_.isEmpty() || std::hypot(at.x() - trail_.constLast().x(),
@@ -139,6 +183,12 @@ void SimulationRunner::advance() {
 void SimulationRunner::publish() {
     publishClock_.restart();
     emit snapshotReady(snapshot());
+    if (!activity_.empty()) {
+        ActivityFrame frame = std::move(activity_);
+        activity_ = ActivityFrame();
+        activity_.neuronIds = frame.neuronIds;
+        emit activityReady(frame);
+    }
 }
 
 }  // namespace arbib

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "arena/ArenaSnapshot.h"
+#include "sim/ActivityFrame.h"
 #include "sim/Simulation.h"
 
 namespace arbib {
@@ -17,6 +18,8 @@ namespace arbib {
 /// second while running and at once after a single step, a reset or a change of world or
 /// network. The snapshot, not the Simulation, is what views read. It also keeps the trail.
 /// One step costs microseconds, which is why a worker thread is not needed here.
+/// With each snapshot it also hands over an ActivityFrame (spikes, sampled potentials, sensors
+/// and wheel speeds since the previous frame) for the plots and the diagram.
 class SimulationRunner : public QObject {
     Q_OBJECT
 public:
@@ -45,17 +48,25 @@ public slots:
     void setNetwork(const Network& network);
     /// Replaces the world and resets (the robot goes to the new world's start pose).
     void setWorld(const World& world);
+    /// Replaces the world after an edit: the run goes on, the robot keeps its pose (pushed out
+    /// of any new obstacle).
+    void editWorld(const World& world);
+    /// Puts the robot at `pose` (world frame); the run goes on from there.
+    void setPose(const arbib::Pose& pose);
 
 signals:
     void snapshotReady(const arbib::ArenaSnapshot& snapshot);
     void runningChanged(bool running);
     void worldChanged(const arbib::World& world);
+    void activityReady(const arbib::ActivityFrame& frame);
 
 private:
     void tick();
     void advance();  ///< one step plus trail bookkeeping
     void publish();
     void restartClock();
+    void record();
+    void restartActivity();
 
     std::unique_ptr<Simulation> sim_;
     QTimer timer_;
@@ -64,6 +75,8 @@ private:
     QElapsedTimer publishClock_;
     double speed_ = 1.0;
     QList<QPointF> trail_;
+    ActivityFrame activity_;
+    int sampleEvery_ = 1;
 };
 
 }  // namespace arbib

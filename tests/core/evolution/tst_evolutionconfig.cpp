@@ -36,7 +36,7 @@ void TestEvolutionConfig::roundTripIsExact() {
     c.world = QStringLiteral("lamps");
     c.operators.weights[3] = 0.125;
     c.evaluation.k[9] = -0.1 / 3.0;
-    c.evaluation.startPoses = StartPoses::WorldDefault;
+    c.evaluation.startPoses = StartPoses::Random;
     c.evaluation.motorNoise = false;
     const QByteArray bytes = evolutionConfigBytes(c);
     const EvolutionConfig back = parseEvolutionConfig(bytes, QStringLiteral("mem"));

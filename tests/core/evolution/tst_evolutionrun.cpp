@@ -200,6 +200,7 @@ void TestEvolutionRun::smallEvolutionImprovesFitness() {
     c.seed = 1;
     c.evaluation.steps = 300;
     c.evaluation.trials = 2;
+    c.evaluation.startPoses = StartPoses::Random;
     EvolutionRun run(c, world, 0);
     std::vector<GenerationStats> history;
     std::vector<Network> initial;

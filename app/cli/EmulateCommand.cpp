@@ -1,0 +1,140 @@
+// arbib emulate: a virtual Khepera on a pseudo-terminal, backed by the simulator, for trying the
+// real-robot path (arbib run --robot serial:, the workbench's Real toggle) without hardware.
+#include <QCommandLineParser>
+#include <QEventLoop>
+
+#include "cli/CliSupport.h"
+#include "cli/Commands.h"
+#include "cli/SignalWatcher.h"
+#include "khepera/KheperaEmulator.h"
+#include "util/InputError.h"
+#include "world/BuiltinWorlds.h"
+
+namespace arbib::cli {
+
+int emulateCommand(const QStringList& args) {
+    return guarded([&] {
+        QCommandLineParser p;
+        p.setApplicationDescription(
+            QStringLiteral("A virtual Khepera on a pseudo-terminal: it answers the serial protocol "
+                           "like the firmware, "
+                           "backed by the simulator, until SIGINT or SIGTERM."));
+        p.addHelpOption();
+        p.addOptions({
+            {QStringLiteral("link"),
+             QStringLiteral("Make this path a symlink to the pseudo-terminal (removed on exit)."),
+             QStringLiteral("PATH")},
+            {QStringLiteral("world"),
+             QStringLiteral(
+                 "Built-in world (arena, lamps) or a .json/.world file. Default: arena."),
+             QStringLiteral("NAME|FILE")},
+            {QStringLiteral("baud-delay"),
+             QStringLiteral(
+                 "Pace replies like a real link at this baud rate (8N2, 11 bits a byte)."),
+             QStringLiteral("BAUD")},
+            {QStringLiteral("seed"),
+             QStringLiteral("Seed of the sensor and motor noise (default 1)."),
+             QStringLiteral("N")},
+            {QStringLiteral("ir-model"),
+             QStringLiteral(
+                 "IR model: khepera2 (default, reads like a real Khepera II) or michel."),
+             QStringLiteral("MODEL")},
+            {QStringLiteral("no-noise"), QStringLiteral("Switch off sensor and motor noise.")},
+            {QStringLiteral("log"),
+             QStringLiteral("Append every received command to this file, as 't_s command' lines."),
+             QStringLiteral("FILE")},
+            {QStringLiteral("fault"),
+             QStringLiteral(
+                 "Play a broken robot: none (default), silent, garbage or wrong-letter."),
+             QStringLiteral("MODE")},
+            {QStringLiteral("fault-after"),
+             QStringLiteral(
+                 "Answer this many commands normally before the fault starts (default 0)."),
+             QStringLiteral("N")},
+            {QStringLiteral("quiet"), QStringLiteral("Print nothing.")},
+        });
+        parseOrThrow(p, QStringLiteral("emulate"), args);
+        if (p.isSet(QStringLiteral("help"))) {
+            out(p.helpText());
+            return kExitOk;
+        }
+        EmulatorParams ep;
+        ep.linkPath = requiredOption(p, QStringLiteral("link"));
+        if (p.isSet(QStringLiteral("baud-delay"))) {
+            ep.baudDelay =
+                static_cast<int>(intOption(p, QStringLiteral("baud-delay"), 300, 4000000, 0));
+        }
+        ep.logPath = p.value(QStringLiteral("log"));
+        const QString fault = p.isSet(QStringLiteral("fault")) ? p.value(QStringLiteral("fault"))
+                                                               : QStringLiteral("none");
+        if (fault == QLatin1String("none")) {
+            ep.fault = EmulatorFault::None;
+        } else if (fault == QLatin1String("silent")) {
+            ep.fault = EmulatorFault::Silent;
+        } else if (fault == QLatin1String("garbage")) {
+            ep.fault = EmulatorFault::Garbage;
+        } else if (fault == QLatin1String("wrong-letter")) {
+            ep.fault = EmulatorFault::WrongLetter;
+        } else {
+            throw InputError(
+                QStringLiteral("--fault"),
+                QStringLiteral("expected none, silent, garbage or wrong-letter, got '%1'")
+                    .arg(fault));
+        }
+        ep.faultAfter =
+            static_cast<int>(intOption(p, QStringLiteral("fault-after"), 0, 1000000000, 0));
+
+        VirtualKheperaParams vp;
+        vp.seed =
+            static_cast<std::uint64_t>(intOption(p, QStringLiteral("seed"), 0, (1ll << 62), 1));
+        const QString irModel = p.isSet(QStringLiteral("ir-model"))
+                                    ? p.value(QStringLiteral("ir-model"))
+                                    : QStringLiteral("khepera2");
+        if (irModel == QLatin1String("khepera2")) {
+            vp.robot.irModel = IrModel::KheperaII;
+        } else if (irModel == QLatin1String("michel")) {
+            vp.robot.irModel = IrModel::Michel1996;
+        } else {
+            throw InputError(QStringLiteral("--ir-model"),
+                             QStringLiteral("expected khepera2 or michel, got '%1'").arg(irModel));
+        }
+        if (p.isSet(QStringLiteral("no-noise"))) {
+            vp.robot.sensorNoise = false;
+            vp.robot.motorNoise = false;
+        }
+        const QString worldArg = p.isSet(QStringLiteral("world")) ? p.value(QStringLiteral("world"))
+                                                                  : QStringLiteral("arena");
+        const World world = loadWorld(worldArg);
+        const bool quiet = p.isSet(QStringLiteral("quiet"));
+
+        SignalWatcher signalWatcher;
+        KheperaEmulator emulator(world, vp, ep);
+        QString error;
+        if (!emulator.start(&error)) {
+            err(QStringLiteral("arbib emulate: %1").arg(error));
+            return kExitFailure;
+        }
+        if (!quiet) {
+            out(QStringLiteral(
+                    "virtual Khepera on %1 -> %2 (world %3, %4, IR model %5); stop with Ctrl-C")
+                    .arg(ep.linkPath, emulator.slavePath(), worldArg,
+                         ep.baudDelay > 0 ? QStringLiteral("paced at %1 baud").arg(ep.baudDelay)
+                                          : QStringLiteral("unpaced"),
+                         irModel));
+            std::fflush(stdout);
+        }
+        QEventLoop loop;
+        QObject::connect(&signalWatcher, &SignalWatcher::signalled, &loop,
+                         [&loop] { loop.quit(); });
+        loop.exec();
+        const std::int64_t received = emulator.commandsReceived();
+        emulator.stop();
+        if (!quiet)
+            out(QStringLiteral("stopped after %1 command(s); removed %2")
+                    .arg(received)
+                    .arg(ep.linkPath));
+        return kExitOk;
+    });
+}
+
+}  // namespace arbib::cli

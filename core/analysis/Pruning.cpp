@@ -1,0 +1,94 @@
+#include "analysis/Pruning.h"
+
+#include <algorithm>
+#include <unordered_map>
+
+namespace arbib {
+
+namespace {
+
+bool firesWithoutInput(const Neuron& n) {
+    return n.params.restingMv >= n.params.thresholdMv;
+}
+
+/// Marks every neuron reachable from a marked one along `edges` (adjacency by index).
+void propagate(std::vector<char>& mark, const std::vector<std::vector<int>>& edges) {
+    std::vector<int> stack;
+    for (int i = 0; i < static_cast<int>(mark.size()); ++i) {
+        if (mark[static_cast<std::size_t>(i)])
+            stack.push_back(i);
+    }
+    while (!stack.empty()) {
+        const int i = stack.back();
+        stack.pop_back();
+        for (int j : edges[static_cast<std::size_t>(i)]) {
+            if (!mark[static_cast<std::size_t>(j)]) {
+                mark[static_cast<std::size_t>(j)] = 1;
+                stack.push_back(j);
+            }
+        }
+    }
+}
+
+}  // namespace
+
+int nonMotorNeuronCount(const Network& net) {
+    return static_cast<int>(
+        std::count_if(net.neurons().begin(), net.neurons().end(),
+                      [](const Neuron& n) { return n.kind != NeuronKind::Motor; }));
+}
+
+PruningResult pruneNetwork(const Network& net) {
+    const std::vector<Neuron>& neurons = net.neurons();
+    const std::size_t n = neurons.size();
+    std::unordered_map<int, int> index;
+    for (std::size_t i = 0; i < n; ++i) index.emplace(neurons[i].id, static_cast<int>(i));
+
+    std::vector<std::vector<int>> forward(n), backward(n);
+    for (const Synapse& s : net.synapses()) {
+        if (s.postSynapse)
+            continue;
+        const auto pre = index.find(s.pre);
+        const auto post = index.find(s.post);
+        if (pre == index.end() || post == index.end())
+            continue;
+        forward[static_cast<std::size_t>(pre->second)].push_back(post->second);
+        backward[static_cast<std::size_t>(post->second)].push_back(pre->second);
+    }
+
+    std::vector<char> fed(n, 0), reachesMotor(n, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+        fed[i] = neurons[i].kind == NeuronKind::Sensory || firesWithoutInput(neurons[i]);
+        reachesMotor[i] = neurons[i].kind == NeuronKind::Motor;
+    }
+    propagate(fed, forward);
+    propagate(reachesMotor, backward);
+
+    PruningResult r;
+    r.network = net;
+    for (std::size_t i = 0; i < n; ++i) {
+        const Neuron& nr = neurons[i];
+        if (nr.kind == NeuronKind::Motor) {
+            ++r.motorNeurons;
+            continue;
+        }
+        ++r.neuronsBefore;
+        (fed[i] && reachesMotor[i] ? r.kept : r.removed).push_back(nr.id);
+    }
+    const std::size_t synapsesBefore = net.synapses().size();
+    for (int id : r.removed) r.network.removeNeuron(id);
+    // Among the kept neurons, a synapse from a motor neuron that nothing drives is inert too.
+    std::vector<int> inert;
+    for (const Synapse& s : r.network.synapses()) {
+        if (!s.postSynapse && !fed[static_cast<std::size_t>(index.at(s.pre))])
+            inert.push_back(s.id);
+    }
+    for (int id : inert) r.network.removeSynapse(id);
+    r.removedSynapses = static_cast<int>(synapsesBefore - r.network.synapses().size());
+    r.neuronsAfter = static_cast<int>(r.kept.size());
+    std::sort(r.kept.begin(), r.kept.end());
+    std::sort(r.removed.begin(), r.removed.end());
+    return r;
+}
+
+}  // namespace arbib

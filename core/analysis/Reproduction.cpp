@@ -1,0 +1,373 @@
+#include "analysis/Reproduction.h"
+
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFileInfo>
+#include <QLocale>
+#include <algorithm>
+#include <map>
+
+#include "evolution/EvolutionRun.h"
+#include "evolution/Fitness.h"
+#include "network/NetworkJson.h"
+#include "sim/TraceIO.h"
+#include "util/AtomicFile.h"
+#include "util/InputError.h"
+
+namespace arbib {
+
+namespace {
+
+QString num(double x, int digits = 4) {
+    return QString::number(x, 'g', digits);
+}
+
+QString exact(double x) {
+    return QString::number(x, 'g', QLocale::FloatingPointShortest);
+}
+
+double median(std::vector<int> v) {
+    if (v.empty())
+        return 0.0;
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+QString startPosesName(StartPoses s) {
+    return s == StartPoses::Random ? QStringLiteral("random") : QStringLiteral("world");
+}
+
+/// Removes what an earlier reproduction wrote into outDir, apart from the evolution job, which
+/// runEvolutionJob clears itself.
+void clearReproduction(const QString& outDir) {
+    const QDir dir(outDir);
+    for (const QString& sub : {QStringLiteral("runs"), QStringLiteral("figures")}) {
+        QDir d(dir.filePath(sub));
+        if (d.exists() && !d.removeRecursively())
+            throw InputError(d.path(), QStringLiteral("cannot remove the earlier results"));
+    }
+    QFile::remove(dir.filePath(QStringLiteral("summary.csv")));
+    QFile::remove(dir.filePath(QStringLiteral("summary.md")));
+}
+
+}  // namespace
+
+QString toString(ReproductionPreset p) {
+    return p == ReproductionPreset::Phototaxis ? QStringLiteral("phototaxis")
+                                               : QStringLiteral("wall");
+}
+
+bool reproductionPresetFromString(const QString& name, ReproductionPreset& out) {
+    if (name == QLatin1String("wall")) {
+        out = ReproductionPreset::Wall;
+        return true;
+    }
+    if (name == QLatin1String("phototaxis")) {
+        out = ReproductionPreset::Phototaxis;
+        return true;
+    }
+    return false;
+}
+
+EvolutionConfig presetConfig(ReproductionPreset p) {
+    EvolutionConfig c;
+    if (p == ReproductionPreset::Phototaxis) {
+        c.world = QStringLiteral("lamps");
+        for (std::size_t i = 8; i < 16; ++i) c.evaluation.k[i] = kPhototaxisLightCoefficient;
+    }
+    return c;
+}
+
+QString reproductionRunDirectory(const QString& outDir, int run) {
+    return QDir(outDir).filePath(QStringLiteral("runs/run-%1").arg(run, 2, 10, QLatin1Char('0')));
+}
+
+QString reproductionEvolutionDirectory(const QString& outDir) {
+    return QDir(outDir).filePath(QStringLiteral("evolution"));
+}
+
+FitnessHistory readFitnessHistory(const QString& statsPath) {
+    const QStringList lines = QString::fromUtf8(readWholeFile(statsPath)).split(QLatin1Char('\n'));
+    FitnessHistory h;
+    int colGen = -1, colBest = -1, colMean = -1;
+    for (int i = 0; i < lines.size(); ++i) {
+        const QString& line = lines[i];
+        if (line.isEmpty() || line.startsWith(QLatin1Char('#')))
+            continue;
+        const QStringList f = line.split(QLatin1Char(','));
+        if (colGen < 0) {
+            colGen = static_cast<int>(f.indexOf(QStringLiteral("generation")));
+            colBest = static_cast<int>(f.indexOf(QStringLiteral("best")));
+            colMean = static_cast<int>(f.indexOf(QStringLiteral("mean")));
+            if (colGen < 0 || colBest < 0 || colMean < 0) {
+                throw InputError(statsPath, QStringLiteral("line %1: expected a header with "
+                                                           "generation, best and mean")
+                                                .arg(i + 1));
+            }
+            continue;
+        }
+        bool ok[3] = {false, false, false};
+        const int maxCol = std::max({colGen, colBest, colMean});
+        if (f.size() > maxCol) {
+            h.generation.push_back(f[colGen].toInt(&ok[0]));
+            h.best.push_back(f[colBest].toDouble(&ok[1]));
+            h.mean.push_back(f[colMean].toDouble(&ok[2]));
+        }
+        if (!ok[0] || !ok[1] || !ok[2]) {
+            throw InputError(statsPath,
+                             QStringLiteral("line %1: expected numbers in the generation, best "
+                                            "and mean columns")
+                                 .arg(i + 1));
+        }
+    }
+    return h;
+}
+
+ReproductionRunResult testBestNetwork(const EvolutionConfig& config, const World& world, int run,
+                                      const Network& best, int steps) {
+    ReproductionRunResult r;
+    r.run = run;
+    r.seed = runSeed(config, run);
+    r.best = best;
+    const SimulationParams params = evaluationSimulationParams(config.evaluation, r.seed);
+    Simulation sim(world, best, params);
+    r.trace.reserve(static_cast<std::size_t>(steps));
+    for (int i = 0; i < steps; ++i) {
+        sim.step();
+        r.trace.push_back(sim.lastRecord());
+        r.spikes.insert(r.spikes.end(), sim.lastSpikes().begin(), sim.lastSpikes().end());
+    }
+    r.report = classifyBehaviour(r.trace, world);
+    r.pruning = pruneNetwork(best);
+    return r;
+}
+
+void writeRunFiles(const QString& outDir, const ReproductionRunResult& r,
+                   const QStringList& comments) {
+    const QDir dir(reproductionRunDirectory(outDir, r.run));
+    if (!QDir().mkpath(dir.path()))
+        throw InputError(dir.path(), QStringLiteral("cannot create the directory"));
+    writeNetworkFile(dir.filePath(QStringLiteral("best.json")), r.best);
+    writeNetworkFile(dir.filePath(QStringLiteral("pruned.json")), r.pruning.network);
+    TraceWriter trace(dir.filePath(QStringLiteral("trace.csv")), comments);
+    for (const StepRecord& s : r.trace) trace.append(s);
+    trace.finish();
+    SpikeWriter spikes(dir.filePath(QStringLiteral("spikes.csv")), comments);
+    spikes.append(r.spikes);
+    spikes.finish();
+}
+
+int countBehaviour(const std::vector<ReproductionRunResult>& results, Behaviour b) {
+    return static_cast<int>(std::count_if(results.begin(), results.end(),
+                                          [b](const auto& r) { return r.report.behaviour == b; }));
+}
+
+QString summaryCsvHeader() {
+    return QStringLiteral(
+        "run,seed,best_fitness,best_so_far,behaviour,neurons_before,neurons_after,"
+        "synapses_before,synapses_after,path_length_m,mean_speed_mps,extent_m,"
+        "near_wall_fraction,along_wall_m,coverage,total_turn_rad,collision_fraction,"
+        "final_lamp_distance_m");
+}
+
+void writeSummary(const QString& outDir, const EvolutionConfig& config,
+                  const ReproductionOptions& options,
+                  const std::vector<ReproductionRunResult>& results, double wallTimeS) {
+    const QDir dir(outDir);
+    QString csv = summaryCsvHeader() + QLatin1Char('\n');
+    for (const ReproductionRunResult& r : results) {
+        const BehaviourMeasures& m = r.report.measures;
+        csv += QStringList{QString::number(r.run),
+                           QString::number(r.seed),
+                           exact(r.bestFitness),
+                           exact(r.bestSoFar),
+                           toString(r.report.behaviour),
+                           QString::number(r.pruning.neuronsBefore),
+                           QString::number(r.pruning.neuronsAfter),
+                           QString::number(r.best.synapses().size()),
+                           QString::number(r.pruning.network.synapses().size()),
+                           exact(m.pathLengthM),
+                           exact(m.meanSpeedMps),
+                           exact(m.extentM),
+                           exact(m.nearWallFraction),
+                           exact(m.alongWallM),
+                           exact(m.coverage),
+                           exact(m.totalTurnRad),
+                           exact(m.collisionFraction),
+                           m.hasLamps ? exact(m.finalLampDistanceM) : QString()}
+                   .join(QLatin1Char(',')) +
+               QLatin1Char('\n');
+    }
+    writeFileAtomically(dir.filePath(QStringLiteral("summary.csv")), csv.toUtf8());
+
+    const int n = static_cast<int>(results.size());
+    const int walls = countBehaviour(results, Behaviour::WallFollowing);
+    const int photo = countBehaviour(results, Behaviour::Phototaxis);
+    std::vector<int> after, afterWall;
+    for (const auto& r : results) {
+        after.push_back(r.pruning.neuronsAfter);
+        if (r.report.behaviour == Behaviour::WallFollowing)
+            afterWall.push_back(r.pruning.neuronsAfter);
+    }
+    std::map<QString, int> classes;
+    for (const auto& r : results) ++classes[toString(r.report.behaviour)];
+    QStringList classText;
+    for (const auto& [name, count] : classes)
+        classText << QStringLiteral("%1 %2").arg(count).arg(name);
+
+    QString md;
+    md += QStringLiteral("# Reproduction of French & Damper 2001 (preset `%1`)\n\n")
+              .arg(options.preset.isEmpty() ? QStringLiteral("custom") : options.preset);
+    md += QStringLiteral("**wall-following in %1 of %2 runs**").arg(walls).arg(n);
+    if (config.world == QLatin1String("lamps") || photo > 0)
+        md += QStringLiteral(", **phototaxis in %1 of %2 runs**").arg(photo).arg(n);
+    md += QStringLiteral("; median %1 neurons after pruning (all runs)").arg(num(median(after)));
+    if (!afterWall.empty())
+        md += QStringLiteral(", %1 in the wall-following runs").arg(num(median(afterWall)));
+    md += QStringLiteral(
+              ". Behaviours: %1. (Paper: wall-following in 7 of 10 runs, 7 neurons "
+              "after pruning.)\n\n")
+              .arg(classText.join(QStringLiteral(", ")));
+    md += QStringLiteral(
+              "Neuron counts exclude the four motor neurons, as the paper's \"7 neurons\" do. "
+              "Each run's final best network was tested for %1 control steps in `%2` from the "
+              "world's start pose.\n\n")
+              .arg(options.testSteps)
+              .arg(config.world);
+    md +=
+        QStringLiteral(
+            "| run | seed | best a_j | best so far | behaviour | neurons before | neurons after | "
+            "synapses after | path m | near wall | along wall m | coverage | collisions |%1\n")
+            .arg(config.world == QLatin1String("lamps") ? QStringLiteral(" final lamp m |")
+                                                        : QString());
+    md += QStringLiteral("|---|---|---|---|---|---|---|---|---|---|---|---|---|%1\n")
+              .arg(config.world == QLatin1String("lamps") ? QStringLiteral("---|") : QString());
+    for (const auto& r : results) {
+        const BehaviourMeasures& m = r.report.measures;
+        md += QStringLiteral(
+                  "| %1 | %2 | %3 | %4 | %5 | %6 | %7 | %8 | %9 | %10 | %11 | %12 | "
+                  "%13 |")
+                  .arg(r.run)
+                  .arg(r.seed)
+                  .arg(num(r.bestFitness), num(r.bestSoFar), toString(r.report.behaviour))
+                  .arg(r.pruning.neuronsBefore)
+                  .arg(r.pruning.neuronsAfter)
+                  .arg(r.pruning.network.synapses().size())
+                  .arg(num(m.pathLengthM, 3), num(m.nearWallFraction, 2), num(m.alongWallM, 3),
+                       num(m.coverage, 2), num(m.collisionFraction, 2));
+        if (config.world == QLatin1String("lamps"))
+            md += QStringLiteral(" %1 |").arg(m.hasLamps ? num(m.finalLampDistanceM, 3)
+                                                         : QStringLiteral("-"));
+        md += QLatin1Char('\n');
+    }
+    const EvaluationParams& e = config.evaluation;
+    QStringList k;
+    for (double v : e.k) k << exact(v);
+    md += QStringLiteral("\n## Configuration\n\n");
+    if (!options.commandLine.isEmpty())
+        md += QStringLiteral("Command: `%1`\n\n").arg(options.commandLine);
+    md += QStringLiteral(
+              "- runs %1, generations %2, population %3, master seed %4, world `%5`\n"
+              "- evaluation: %6 steps x %7 trials, start poses `%8`, sensor noise %9, motor "
+              "noise %10\n")
+              .arg(config.runs)
+              .arg(config.generations)
+              .arg(config.populationSize)
+              .arg(config.seed)
+              .arg(config.world)
+              .arg(e.steps)
+              .arg(e.trials)
+              .arg(startPosesName(e.startPoses),
+                   e.sensorNoise ? QStringLiteral("on") : QStringLiteral("off"),
+                   e.motorNoise ? QStringLiteral("on") : QStringLiteral("off"));
+    md += QStringLiteral("- coefficients k0..k19: %1\n").arg(k.join(QStringLiteral(", ")));
+    md += QStringLiteral("- elites %1, crossover %2, mutation %3 x %4\n")
+              .arg(config.eliteCount)
+              .arg(config.crossoverProbability)
+              .arg(config.mutationAttempts)
+              .arg(config.mutationProbability);
+    md += QStringLiteral(
+              "- config hash %1 (the full configuration is evolution/config.json), "
+              "program version %2\n")
+              .arg(configHashString(config), evolutionProgramVersion());
+    md += QStringLiteral("- wall time %1 s\n").arg(wallTimeS, 0, 'f', 1);
+    writeFileAtomically(dir.filePath(QStringLiteral("summary.md")), md.toUtf8());
+}
+
+bool runReproduction(const EvolutionConfig& config, const World& world,
+                     const ReproductionOptions& options,
+                     std::vector<ReproductionRunResult>& results, const std::atomic<bool>* cancel,
+                     const std::function<void(const ReproductionProgress&)>& progress) {
+    QElapsedTimer timer;
+    timer.start();
+    results.clear();
+    if (options.testSteps < 1)
+        throw InputError(QStringLiteral("test steps"), QStringLiteral("must be at least 1"));
+    const QDir dir(options.outDir);
+    if (dir.exists() && !dir.isEmpty()) {
+        if (!options.resume && !options.force) {
+            throw InputError(options.outDir,
+                             QStringLiteral("already exists and is not empty; use --resume to "
+                                            "continue the reproduction in it or --force to "
+                                            "replace it"));
+        }
+        if (options.force)
+            clearReproduction(options.outDir);
+    }
+    EvolutionJobOptions job;
+    job.outDir = reproductionEvolutionDirectory(options.outDir);
+    job.threads = options.threads;
+    job.resume = options.resume;
+    job.force = options.force;
+    const JobOutcome outcome =
+        runEvolutionJob(config, world, job, cancel, [&progress](const EvolutionProgress& p) {
+            if (progress) {
+                ReproductionProgress rp;
+                rp.evolution = p;
+                progress(rp);
+            }
+        });
+    if (outcome == JobOutcome::Cancelled)
+        return false;
+
+    for (int r = 0; r < config.runs; ++r) {
+        if (cancel != nullptr && cancel->load())
+            return false;
+        const QDir runDir(runDirectory(job.outDir, r));
+        const int last = config.generations - 1;
+        const Network best = readNetworkFile(
+            runDir.filePath(QStringLiteral("best-gen-%1.json").arg(last, 3, 10, QLatin1Char('0'))));
+        const FitnessHistory history =
+            readFitnessHistory(runDir.filePath(QStringLiteral("stats.csv")));
+        ReproductionRunResult result = testBestNetwork(config, world, r, best, options.testSteps);
+        result.generation = last;
+        if (!history.best.empty()) {
+            result.bestFitness = history.best.back();
+            result.bestSoFar = *std::max_element(history.best.begin(), history.best.end());
+        }
+        const QStringList comments{
+            QStringLiteral("arbib reproduce test run: run %1 of %2, best of generation %3")
+                .arg(r)
+                .arg(config.runs)
+                .arg(last),
+            QStringLiteral("world=%1 seed=%2 steps=%3 start=world config_hash=%4")
+                .arg(config.world)
+                .arg(result.seed)
+                .arg(options.testSteps)
+                .arg(configHashString(config))};
+        writeRunFiles(options.outDir, result, comments);
+        results.push_back(std::move(result));
+        if (progress) {
+            ReproductionProgress rp;
+            rp.stage = ReproductionProgress::Stage::Testing;
+            rp.testedRun = r;
+            progress(rp);
+        }
+    }
+    writeSummary(options.outDir, config, options, results,
+                 static_cast<double>(timer.elapsed()) / 1000.0);
+    return true;
+}
+
+}  // namespace arbib

@@ -1,0 +1,125 @@
+#pragma once
+// The reproduction of French & Damper 2001 (sections 3 and 5) as one batch, shared by
+// `arbib reproduce` and its tests: evolve R runs (an EvolutionJob under DIR/evolution), then
+// for each run's final best network a test run of 10019 control steps (the length of the
+// paper's logged run) in the evolution's world from the world's start pose, its behaviour
+// class, and the network pruned of redundant components with its neuron counts.
+// Layout (docs/reproduction.md):
+//   DIR/evolution/...            the evolution job, exactly as `arbib evolve` writes it
+//   DIR/runs/run-XX/best.json    the run's final best network (arbib-network)
+//   DIR/runs/run-XX/pruned.json  the same, pruned (analysis/Pruning.h)
+//   DIR/runs/run-XX/trace.csv    the test run's trace and spikes (sim/TraceIO.h)
+//   DIR/runs/run-XX/spikes.csv
+//   DIR/summary.csv, DIR/summary.md
+// Figures are rendered by the widgets layer (widgets/figures) into DIR/figures/.
+#include <QString>
+#include <QStringList>
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "analysis/Pruning.h"
+#include "evolution/EvolutionConfig.h"
+#include "evolution/EvolutionJob.h"
+#include "network/Network.h"
+#include "sim/Behaviour.h"
+#include "sim/Simulation.h"
+#include "world/World.h"
+
+namespace arbib {
+
+/// The two experiments of the paper.
+enum class ReproductionPreset {
+    Wall,        ///< section 3: obstacle-avoidance fitness in `arena` (the default coefficients)
+    Phototaxis,  ///< section 5: the same plus light coefficients rewarding brightness, in `lamps`
+};
+QString toString(ReproductionPreset p);  ///< "wall", "phototaxis"
+/// Inverse of toString(); false (and `out` untouched) for an unknown name.
+bool reproductionPresetFromString(const QString& name, ReproductionPreset& out);
+
+/// Light coefficient k8..k15 of the phototaxis preset, per raw light unit. Raw light values are
+/// LOW when bright (~50 at a lamp, ~500 in the dark), so rewarding brightness needs a negative
+/// coefficient: a sensor in the dark costs 500 * 0.004 = 2 per step, one at a lamp 0.2.
+constexpr double kPhototaxisLightCoefficient = -0.004;
+
+/// The evolution configuration of a preset: the defaults (EvolutionConfig{}) for Wall; for
+/// Phototaxis world "lamps" and k8..k15 = kPhototaxisLightCoefficient.
+EvolutionConfig presetConfig(ReproductionPreset p);
+
+struct ReproductionOptions {
+    QString outDir;
+    int threads = 0;        ///< evaluation threads; 0 = all cores
+    bool resume = false;    ///< continue the evolution job in outDir/evolution
+    bool force = false;     ///< replace what an earlier reproduction wrote in outDir
+    int testSteps = 10019;  ///< control steps of each best network's test run
+    QString preset;         ///< preset name, recorded in summary.md
+    QString commandLine;    ///< recorded in summary.md
+};
+
+/// One run's final best network, tested.
+struct ReproductionRunResult {
+    int run = 0;
+    std::uint64_t seed = 0;    ///< the run's seed (runSeed); also seeds the test run's noise
+    int generation = 0;        ///< the generation the network is the best of (the last)
+    double bestFitness = 0.0;  ///< its a_j in that generation
+    double bestSoFar = 0.0;    ///< the run's best a_j over all generations
+    Network best;
+    PruningResult pruning;
+    BehaviourReport report;
+    std::vector<StepRecord> trace;  ///< the test run
+    std::vector<SpikeEvent> spikes;
+};
+
+/// Best and mean a_j per generation, read from a stats.csv.
+struct FitnessHistory {
+    std::vector<int> generation;
+    std::vector<double> best;
+    std::vector<double> mean;
+};
+/// Reads the generation, best and mean columns of `DIR/evolution/run-XX/stats.csv`; throws
+/// InputError naming the file and line.
+FitnessHistory readFitnessHistory(const QString& statsPath);
+
+/// The directory of run r's test files: DIR/runs/run-XX.
+QString reproductionRunDirectory(const QString& outDir, int run);
+/// DIR/evolution.
+QString reproductionEvolutionDirectory(const QString& outDir);
+
+/// Tests `best` as run `run` of `config` would: `steps` control steps in `world` from its
+/// start pose, noise seeded with runSeed(config, run); classifies and prunes it.
+ReproductionRunResult testBestNetwork(const EvolutionConfig& config, const World& world, int run,
+                                      const Network& best, int steps);
+
+/// Writes a result's files into reproductionRunDirectory(outDir, run) (atomically).
+void writeRunFiles(const QString& outDir, const ReproductionRunResult& r,
+                   const QStringList& comments);
+
+/// Number of runs whose test run is classified as `b`.
+int countBehaviour(const std::vector<ReproductionRunResult>& results, Behaviour b);
+
+/// The header of summary.csv, comma-separated.
+QString summaryCsvHeader();
+/// summary.csv and summary.md, both written atomically into outDir.
+void writeSummary(const QString& outDir, const EvolutionConfig& config,
+                  const ReproductionOptions& options,
+                  const std::vector<ReproductionRunResult>& results, double wallTimeS);
+
+/// Reported after each generation of the evolution and after each test run.
+struct ReproductionProgress {
+    enum class Stage { Evolution, Testing } stage = Stage::Evolution;
+    EvolutionProgress evolution;  ///< Stage::Evolution
+    int testedRun = 0;            ///< Stage::Testing: the run just tested
+};
+
+/// The whole batch: checks the output directory (refused when it exists and is not empty
+/// unless resume or force: InputError), evolves (or resumes) under DIR/evolution, tests every
+/// run's final best, writes the run files and the summary. Returns false when cancelled (the
+/// evolution can be resumed); `results` then stays empty.
+bool runReproduction(const EvolutionConfig& config, const World& world,
+                     const ReproductionOptions& options,
+                     std::vector<ReproductionRunResult>& results,
+                     const std::atomic<bool>* cancel = nullptr,
+                     const std::function<void(const ReproductionProgress&)>& progress = {});
+
+}  // namespace arbib

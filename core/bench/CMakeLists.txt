@@ -1,0 +1,3 @@
+target_sources(arbib-core PRIVATE
+  BenchWorkloads.cpp BenchWorkloads.h
+)

@@ -1,0 +1,176 @@
+#include "khepera/KheperaEmulator.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <thread>
+
+namespace arbib {
+
+namespace {
+/// Replies due within this time are waited for in place rather than through a timer.
+constexpr qint64 kSpinNs = 2000000;
+}  // namespace
+
+KheperaEmulator::KheperaEmulator(const World& world, const VirtualKheperaParams& robot,
+                                 const EmulatorParams& params, QObject* parent)
+    : QObject(parent), robot_(world, robot), params_(params) {
+    advanceTimer_.setTimerType(Qt::PreciseTimer);
+    flushTimer_.setTimerType(Qt::PreciseTimer);
+    flushTimer_.setSingleShot(true);
+    connect(&advanceTimer_, &QTimer::timeout, this, &KheperaEmulator::onAdvance);
+    connect(&flushTimer_, &QTimer::timeout, this, &KheperaEmulator::flushDue);
+}
+
+KheperaEmulator::~KheperaEmulator() {
+    stop();
+}
+
+bool KheperaEmulator::start(QString* error) {
+    if (!pty_.open(error))
+        return false;
+    if (!params_.linkPath.isEmpty() && !pty_.linkAt(params_.linkPath, error)) {
+        pty_.close();
+        return false;
+    }
+    if (!params_.logPath.isEmpty()) {
+        log_.setFileName(params_.logPath);
+        if (!log_.open(QIODevice::WriteOnly | QIODevice::Append | QIODevice::Unbuffered)) {
+            *error = QStringLiteral("cannot write the log %1: %2")
+                         .arg(params_.logPath, log_.errorString());
+            pty_.close();
+            return false;
+        }
+    }
+    notifier_ = std::make_unique<QSocketNotifier>(pty_.masterFd(), QSocketNotifier::Read);
+    connect(notifier_.get(), &QSocketNotifier::activated, this, &KheperaEmulator::onReadable);
+    clock_.start();
+    advanceTimer_.start(std::max(1, static_cast<int>(params_.stepS * 1000.0)));
+    return true;
+}
+
+void KheperaEmulator::stop() {
+    advanceTimer_.stop();
+    flushTimer_.stop();
+    notifier_.reset();
+    out_.clear();
+    pty_.close();
+    if (log_.isOpen())
+        log_.close();
+}
+
+qint64 KheperaEmulator::byteNs(qsizetype bytes) const {
+    if (params_.baudDelay <= 0)
+        return 0;
+    return static_cast<qint64>(bytes) * khepera::kBitsPerByte8N2 * 1000000000LL / params_.baudDelay;
+}
+
+void KheperaEmulator::onReadable() {
+    char buf[512];
+    for (;;) {
+        const ssize_t n = ::read(pty_.masterFd(), buf, sizeof buf);
+        if (n > 0) {
+            // Pacing of the incoming direction: each chunk "arrives" one byte time per byte.
+            const qint64 now = clock_.nsecsElapsed();
+            qsizetype start = 0;
+            for (qsizetype i = 0; i < n; ++i) {
+                if (buf[i] == '\n' || buf[i] == '\r') {
+                    splitter_.feed(QByteArrayView(buf + start, i + 1 - start));
+                    rxFreeNs_ = std::max(now, rxFreeNs_) + byteNs(i + 1 - start);
+                    start = i + 1;
+                    while (splitter_.hasLine()) onLine(splitter_.takeLine().bytes);
+                }
+            }
+            if (start < n) {
+                splitter_.feed(QByteArrayView(buf + start, n - start));
+                rxFreeNs_ = std::max(now, rxFreeNs_) + byteNs(n - start);
+            }
+            continue;
+        }
+        if (n < 0 && errno == EINTR)
+            continue;
+        break;  // EAGAIN: drained
+    }
+}
+
+void KheperaEmulator::onLine(const QByteArray& line) {
+    ++received_;
+    const double t = static_cast<double>(clock_.nsecsElapsed()) * 1e-9;
+    if (log_.isOpen())
+        log_.write(QByteArray::number(t, 'f', 3) + ' ' + line + '\n');
+    emit commandReceived(line);
+    QByteArray reply = robot_.handle(line);
+    if (params_.fault != EmulatorFault::None && received_ > params_.faultAfter) {
+        reply = faulty(reply);
+        if (reply.isEmpty())
+            return;
+    }
+    const qint64 ready = std::max(rxFreeNs_, clock_.nsecsElapsed());
+    const qint64 begin = std::max(ready, txFreeNs_);
+    txFreeNs_ = begin + byteNs(reply.size());
+    out_.push_back({txFreeNs_, std::move(reply)});
+    flushDue();
+}
+
+QByteArray KheperaEmulator::faulty(const QByteArray& reply) {
+    switch (params_.fault) {
+        case EmulatorFault::Silent:
+            return {};
+        case EmulatorFault::Garbage:
+            return QByteArray("\x13\xfe#~q\x07\xff\x81?\r\n");
+        case EmulatorFault::WrongLetter: {
+            QByteArray r = reply;
+            r[0] = r[0] == 'z' ? 'a' : static_cast<char>(r[0] + 1);
+            return r;
+        }
+        case EmulatorFault::None:
+            break;
+    }
+    return reply;
+}
+
+void KheperaEmulator::flushDue() {
+    for (;;) {
+        const qint64 now = clock_.nsecsElapsed();
+        while (!out_.empty() && out_.front().dueNs <= now) {
+            const QByteArray& b = out_.front().bytes;
+            // A full pty buffer (no client reading) drops the reply, as a real line would.
+            const ssize_t n =
+                ::write(pty_.masterFd(), b.constData(), static_cast<std::size_t>(b.size()));
+            Q_UNUSED(n);
+            out_.pop_front();
+        }
+        if (out_.empty())
+            return;
+        // The event loop's timers round to milliseconds and wake late under load: wait for the
+        // last stretch here, so the pacing follows the link model rather than the scheduler.
+        const qint64 waitNs = out_.front().dueNs - now;
+        if (waitNs > kSpinNs)
+            break;
+        std::this_thread::sleep_for(std::chrono::nanoseconds(waitNs));
+    }
+    scheduleFlush();
+}
+
+void KheperaEmulator::scheduleFlush() {
+    if (out_.empty())
+        return;
+    const qint64 waitNs = out_.front().dueNs - clock_.nsecsElapsed() - kSpinNs;
+    flushTimer_.start(static_cast<int>(std::max<qint64>(0, waitNs / 1000000)));
+}
+
+void KheperaEmulator::onAdvance() {
+    const qint64 now = clock_.nsecsElapsed();
+    const auto stepNs = static_cast<qint64>(params_.stepS * 1e9);
+    // Fixed steps in real time; after a stall catch up at most one second.
+    if (now - simulatedNs_ > 1000000000LL)
+        simulatedNs_ = now - 1000000000LL;
+    while (simulatedNs_ + stepNs <= now) {
+        robot_.advance(params_.stepS);
+        simulatedNs_ += stepNs;
+    }
+}
+
+}  // namespace arbib

@@ -1,0 +1,87 @@
+#pragma once
+// A virtual Khepera on a pseudo-terminal (what `arbib emulate` runs): VirtualKhepera answers the
+// commands arriving on the pty master, the simulated robot advances in real time in 10 ms steps,
+// and with a baud rate set the replies are paced like a real link at that rate with 8N2 framing
+// (11 bits a byte, both directions: a reply leaves once its command has fully "arrived" and the
+// line is free, and takes its own length to arrive). Optional fault injection plays a broken
+// robot for tests and for trying out a setup. Lives in one thread; not thread-safe.
+#include <QElapsedTimer>
+#include <QFile>
+#include <QObject>
+#include <QSocketNotifier>
+#include <QTimer>
+#include <deque>
+#include <memory>
+
+#include "khepera/Protocol.h"
+#include "khepera/PseudoTerminal.h"
+#include "khepera/VirtualKhepera.h"
+
+namespace arbib {
+
+enum class EmulatorFault {
+    None,
+    Silent,       ///< reads commands, never answers
+    Garbage,      ///< answers with bytes that are no Khepera reply
+    WrongLetter,  ///< answers well-formed replies with the wrong letter
+};
+
+struct EmulatorParams {
+    QString linkPath;      ///< symlink to the pty slave; empty = none (use slavePath())
+    int baudDelay = 0;     ///< pace replies like this baud rate; 0 = as fast as the pty goes
+    double stepS = 0.010;  ///< simulation step of the real-time advance
+    EmulatorFault fault = EmulatorFault::None;
+    int faultAfter = 0;  ///< answer this many commands normally before the fault starts
+    QString logPath;     ///< append "t_s<space>command" per received command; empty = none
+};
+
+class KheperaEmulator : public QObject {
+    Q_OBJECT
+public:
+    KheperaEmulator(const World& world, const VirtualKheperaParams& robot,
+                    const EmulatorParams& params, QObject* parent = nullptr);
+    ~KheperaEmulator() override;
+
+    /// Opens the pty, makes the symlink, opens the log and starts the clock. False with a
+    /// message in `error` on failure.
+    bool start(QString* error);
+    /// Stops answering, closes the pty and removes the symlink.
+    void stop();
+
+    const QString& slavePath() const { return pty_.slavePath(); }
+    const VirtualKhepera& robot() const { return robot_; }
+    std::int64_t commandsReceived() const { return received_; }
+
+signals:
+    void commandReceived(const QByteArray& line);
+
+private:
+    struct Pending {
+        qint64 dueNs;
+        QByteArray bytes;
+    };
+    void onReadable();
+    void onLine(const QByteArray& line);
+    void onAdvance();
+    void flushDue();
+    void scheduleFlush();
+    QByteArray faulty(const QByteArray& reply);
+    qint64 byteNs(qsizetype bytes) const;
+
+    VirtualKhepera robot_;
+    EmulatorParams params_;
+    PseudoTerminal pty_;
+    std::unique_ptr<QSocketNotifier> notifier_;
+    khepera::LineSplitter splitter_;
+    QElapsedTimer clock_;
+    QTimer advanceTimer_;
+    QTimer flushTimer_;
+    qint64 simulatedNs_ = 0;
+    qint64 rxFreeNs_ = 0;
+    qint64 txFreeNs_ = 0;
+    std::deque<Pending> out_;
+    QFile log_;
+    std::int64_t received_ = 0;
+};
+
+}  // namespace arbib

@@ -1,0 +1,368 @@
+#include "khepera/SerialLink.h"
+
+#include <QMetaObject>
+#include <QSerialPort>
+#include <QSerialPortInfo>
+#include <algorithm>
+
+namespace arbib {
+
+using khepera::Command;
+
+namespace {
+QString commandName(Command c) {
+    return QString(QLatin1Char(khepera::commandLetter(c)));
+}
+}  // namespace
+
+SerialLink::SerialLink(const SerialLinkParams& params, QObject* parent)
+    : RobotLink(parent), params_(params), port_(new QSerialPort(this)) {
+    timeout_.setSingleShot(true);
+    connect(&timeout_, &QTimer::timeout, this, &SerialLink::onTimeout);
+    connect(port_, &QSerialPort::readyRead, this, &SerialLink::onReadyRead);
+    connect(port_, &QSerialPort::errorOccurred, this,
+            [this](QSerialPort::SerialPortError e) { onPortError(static_cast<int>(e)); });
+}
+
+SerialLink::~SerialLink() {
+    const QSignalBlocker quiet(this);
+    close();
+}
+
+QList<qint32> SerialLink::supportedBaudRates() {
+    return {9600, 19200, 38400, 57600, 115200};
+}
+
+bool SerialLink::isSupportedBaudRate(qint32 baud) {
+    return supportedBaudRates().contains(baud);
+}
+
+QStringList SerialLink::availablePorts() {
+    QStringList names;
+    for (const QSerialPortInfo& info : QSerialPortInfo::availablePorts())
+        names << info.systemLocation();
+    return names;
+}
+
+QString SerialLink::description() const {
+    return QStringLiteral("%1 at %2 baud").arg(params_.device).arg(params_.baudRate);
+}
+
+bool SerialLink::isOpen() const {
+    return ready_ && port_->isOpen();
+}
+
+void SerialLink::failLater(LinkError error, const QString& message) {
+    QMetaObject::invokeMethod(
+        this, [this, error, message] { emit failed(error, message); }, Qt::QueuedConnection);
+}
+
+void SerialLink::open() {
+    if (port_->isOpen()) {
+        failLater(LinkError::Busy, QStringLiteral("%1 is already open").arg(params_.device));
+        return;
+    }
+    if (params_.device.isEmpty()) {
+        failLater(LinkError::OpenFailed, QStringLiteral("no serial device given"));
+        return;
+    }
+    if (!isSupportedBaudRate(params_.baudRate)) {
+        failLater(
+            LinkError::OpenFailed,
+            QStringLiteral("%1 baud is not a Khepera rate (9600, 19200, 38400, 57600, 115200)")
+                .arg(params_.baudRate));
+        return;
+    }
+    port_->setPortName(params_.device);
+    if (!port_->open(QIODevice::ReadWrite)) {
+        failLater(LinkError::OpenFailed,
+                  QStringLiteral("cannot open %1: %2").arg(params_.device, port_->errorString()));
+        return;
+    }
+    const bool configured =
+        port_->setBaudRate(params_.baudRate) && port_->setDataBits(QSerialPort::Data8) &&
+        port_->setParity(QSerialPort::NoParity) && port_->setStopBits(QSerialPort::TwoStop) &&
+        port_->setFlowControl(QSerialPort::NoFlowControl);
+    if (!configured) {
+        const QString why = port_->errorString();
+        port_->close();
+        failLater(LinkError::OpenFailed, QStringLiteral("cannot configure %1 (%2 baud, 8N2): %3")
+                                             .arg(params_.device)
+                                             .arg(params_.baudRate)
+                                             .arg(why));
+        return;
+    }
+    // Pseudo-terminals have no modem lines: these fail there, harmlessly.
+    configuring_ = true;
+    port_->setDataTerminalReady(true);
+    port_->setRequestToSend(true);
+    configuring_ = false;
+    port_->clearError();
+    port_->clear();
+    splitter_.clear();
+    queue_.clear();
+    inFlight_ = false;
+    opening_ = true;
+    ready_ = false;
+    activeGroup_ = nextGroup_++;
+    enqueue(Command::ReadVersion, khepera::encodeCommand(Command::ReadVersion, {}, params_.lineEnd),
+            Purpose::Open, activeGroup_);
+}
+
+void SerialLink::close() {
+    timeout_.stop();
+    queue_.clear();
+    inFlight_ = false;
+    activeGroup_ = nextGroup_++;
+    const bool wasOpen = port_->isOpen();
+    if (wasOpen) {
+        // Best effort: whatever state the robot is in, leave it standing.
+        writeLine(khepera::encodeSetSpeed(0, 0, params_.lineEnd));
+        port_->waitForBytesWritten(200);
+        port_->close();
+    }
+    opening_ = false;
+    ready_ = false;
+    if (wasOpen)
+        emit closed();
+}
+
+void SerialLink::requestSensors(bool odometry) {
+    if (!isOpen()) {
+        failLater(LinkError::NotOpen, QStringLiteral("%1 is not connected").arg(params_.device));
+        return;
+    }
+    if (isBusy()) {
+        failLater(LinkError::Busy,
+                  QStringLiteral("a request to %1 is already running").arg(params_.device));
+        return;
+    }
+    activeGroup_ = nextGroup_++;
+    reading_ = RobotReading{};
+    enqueue(Command::ReadProximity,
+            khepera::encodeCommand(Command::ReadProximity, {}, params_.lineEnd), Purpose::Sensors,
+            activeGroup_);
+    enqueue(Command::ReadLight, khepera::encodeCommand(Command::ReadLight, {}, params_.lineEnd),
+            Purpose::Sensors, activeGroup_);
+    if (odometry) {
+        enqueue(Command::ReadPositionCounters,
+                khepera::encodeCommand(Command::ReadPositionCounters, {}, params_.lineEnd),
+                Purpose::Sensors, activeGroup_);
+    }
+}
+
+void SerialLink::setSpeeds(int leftUnits, int rightUnits) {
+    if (!isOpen()) {
+        failLater(LinkError::NotOpen, QStringLiteral("%1 is not connected").arg(params_.device));
+        return;
+    }
+    if (isBusy()) {
+        failLater(LinkError::Busy,
+                  QStringLiteral("a request to %1 is already running").arg(params_.device));
+        return;
+    }
+    const int l = std::clamp(leftUnits, -khepera::kMaxSpeedUnits, khepera::kMaxSpeedUnits);
+    const int r = std::clamp(rightUnits, -khepera::kMaxSpeedUnits, khepera::kMaxSpeedUnits);
+    activeGroup_ = nextGroup_++;
+    enqueue(Command::SetSpeed, khepera::encodeSetSpeed(l, r, params_.lineEnd), Purpose::Speeds,
+            activeGroup_, l, r);
+}
+
+void SerialLink::stopMotors() {
+    if (!isOpen()) {
+        failLater(LinkError::NotOpen, QStringLiteral("%1 is not connected").arg(params_.device));
+        return;
+    }
+    // Keep the command in flight (its reply is still coming); drop everything queued behind it.
+    if (inFlight_) {
+        queue_.erase(queue_.begin() + 1, queue_.end());
+    } else {
+        queue_.clear();
+    }
+    activeGroup_ = nextGroup_++;
+    enqueue(Command::SetSpeed, khepera::encodeSetSpeed(0, 0, params_.lineEnd), Purpose::Stop,
+            activeGroup_);
+}
+
+void SerialLink::enqueue(Command c, QByteArray bytes, Purpose p, std::uint64_t group, int l,
+                         int r) {
+    queue_.push_back({c, std::move(bytes), p, group, l, r});
+    if (!inFlight_) {
+        attempt_ = 1;
+        sendFront();
+    }
+}
+
+void SerialLink::writeLine(const QByteArray& bytes) {
+    port_->write(bytes);
+    QByteArray shown = bytes;
+    while (!shown.isEmpty() && (shown.back() == '\n' || shown.back() == '\r')) shown.chop(1);
+    emit lineSent(shown);
+}
+
+void SerialLink::sendFront() {
+    if (queue_.empty() || !port_->isOpen())
+        return;
+    inFlight_ = true;
+    writeLine(queue_.front().bytes);
+    timeout_.start(params_.timeoutMs);
+}
+
+void SerialLink::onReadyRead() {
+    splitter_.feed(port_->readAll());
+    while (splitter_.hasLine() && port_->isOpen()) handleLine(splitter_.takeLine());
+}
+
+void SerialLink::handleLine(const khepera::Line& line) {
+    emit lineReceived(line.bytes);
+    if (!inFlight_)
+        return;  // a late reply to an abandoned or retried command
+    const Command expected = queue_.front().command;
+    if (line.tooLong) {
+        retryOrFail(
+            LinkError::Garbage,
+            QStringLiteral("more than %1 bytes without a line end").arg(khepera::kMaxLineBytes));
+        return;
+    }
+    const khepera::Reply reply = khepera::parseReply(expected, line.bytes);
+    switch (reply.error) {
+        case khepera::ProtocolError::None:
+            complete(reply);
+            return;
+        case khepera::ProtocolError::Garbage:
+            retryOrFail(LinkError::Garbage, reply.detail);
+            return;
+        case khepera::ProtocolError::WrongLetter:
+        case khepera::ProtocolError::WrongCount:
+        case khepera::ProtocolError::OutOfRange:
+            retryOrFail(LinkError::WrongReply, reply.detail);
+            return;
+    }
+}
+
+void SerialLink::onTimeout() {
+    if (!inFlight_)
+        return;
+    retryOrFail(LinkError::Timeout, QString());
+}
+
+void SerialLink::retryOrFail(LinkError error, const QString& detail) {
+    timeout_.stop();
+    const Transaction& t = queue_.front();
+    if (attempt_ <= params_.retries) {
+        ++attempt_;
+        splitter_.clear();
+        port_->clear(QSerialPort::Input);
+        sendFront();
+        return;
+    }
+    const QString cmd = commandName(t.command);
+    const int attempts = params_.retries + 1;
+    QString message;
+    switch (error) {
+        case LinkError::Timeout:
+            message = QStringLiteral(
+                          "no reply to %1 from %2 after %3 attempt(s) of %4 s: is the robot on, "
+                          "connected and set to %5 baud?")
+                          .arg(cmd, params_.device)
+                          .arg(attempts)
+                          .arg(params_.timeoutMs / 1000.0)
+                          .arg(params_.baudRate);
+            break;
+        case LinkError::Garbage:
+            message = QStringLiteral(
+                          "garbage from %1 in reply to %2 (%3 attempt(s)): %4; is the baud rate "
+                          "right (%5)?")
+                          .arg(params_.device, cmd)
+                          .arg(attempts)
+                          .arg(detail)
+                          .arg(params_.baudRate);
+            break;
+        default:
+            message = QStringLiteral("wrong reply from %1 to %2 (%3 attempt(s)): %4")
+                          .arg(params_.device, cmd)
+                          .arg(attempts)
+                          .arg(detail);
+            break;
+    }
+    fail(error, message);
+}
+
+void SerialLink::complete(const khepera::Reply& reply) {
+    timeout_.stop();
+    const Transaction t = queue_.front();
+    queue_.pop_front();
+    inFlight_ = false;
+    attempt_ = 1;
+    const bool active = t.group == activeGroup_;
+    const bool groupDone = queue_.empty() || queue_.front().group != t.group;
+    if (!queue_.empty())
+        sendFront();
+    if (!active)
+        return;
+    switch (t.purpose) {
+        case Purpose::Open:
+            opening_ = false;
+            ready_ = true;
+            emit opened(
+                QStringLiteral("BIOS %1, protocol %2")
+                    .arg(QString::fromLatin1(reply.bios), QString::fromLatin1(reply.protocol)));
+            break;
+        case Purpose::Sensors:
+            for (std::size_t i = 0; i < kSensorCount; ++i) {
+                if (t.command == Command::ReadProximity)
+                    reading_.raw.ir[i] = reply.values[i];
+                if (t.command == Command::ReadLight)
+                    reading_.raw.light[i] = reply.values[i];
+            }
+            if (t.command == Command::ReadPositionCounters) {
+                reading_.hasOdometry = true;
+                reading_.leftPulses = reply.values[0];
+                reading_.rightPulses = reply.values[1];
+            }
+            if (groupDone)
+                emit sensorsRead(reading_);
+            break;
+        case Purpose::Speeds:
+            emit speedsSet(t.left, t.right);
+            break;
+        case Purpose::Stop:
+            emit speedsSet(0, 0);
+            break;
+    }
+}
+
+void SerialLink::fail(LinkError error, const QString& message) {
+    timeout_.stop();
+    queue_.clear();
+    inFlight_ = false;
+    activeGroup_ = nextGroup_++;
+    if (opening_) {
+        opening_ = false;
+        port_->close();
+    }
+    emit failed(error, message);
+}
+
+void SerialLink::onPortError(int error) {
+    const auto e = static_cast<QSerialPort::SerialPortError>(error);
+    if (configuring_ || e == QSerialPort::NoError || e == QSerialPort::TimeoutError ||
+        e == QSerialPort::UnsupportedOperationError || !port_->isOpen()) {
+        return;
+    }
+    const QString why = port_->errorString();
+    timeout_.stop();
+    queue_.clear();
+    inFlight_ = false;
+    opening_ = false;
+    ready_ = false;
+    activeGroup_ = nextGroup_++;
+    port_->close();
+    emit failed(
+        LinkError::DeviceLost,
+        QStringLiteral("%1 went away (%2): unplugged, switched off, or the emulator stopped")
+            .arg(params_.device, why));
+    emit closed();
+}
+
+}  // namespace arbib

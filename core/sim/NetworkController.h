@@ -1,0 +1,52 @@
+#pragma once
+// A nervous system as a robot controller: one control step takes a sensor reading (model units,
+// SensorFrame), runs the network's neuron substeps with it held constant, feeds the motor spikes
+// of each substep to the motor decoder, and leaves the wheel commands (-1..1). Simulation and the
+// real-robot ControlLoop both step their network through this class, so the two run the same
+// nervous system the same way (docs/simulation.md, docs/serial.md).
+// step() allocates nothing once the spike buffer is warm; not thread-safe.
+#include <array>
+#include <vector>
+
+#include "network/CompiledNetwork.h"
+#include "network/MotorDecoder.h"
+#include "network/Network.h"
+
+namespace arbib {
+
+struct SpikeEvent {
+    double timeMs;
+    int neuronId;
+};
+
+class NetworkController {
+public:
+    NetworkController() = default;
+    /// Compiles `network` for neuron step stepMs (ms) and `substeps` steps per control step.
+    NetworkController(const Network& network, double stepMs, int substeps);
+
+    /// Network at rest, decoder traces 0, no spikes.
+    void reset();
+    /// One control step starting at t0Ms: `substeps` neuron steps reading `sensors`. A spike in
+    /// substep j (0-based) is timed t0Ms + (j + 1) * stepMs.
+    void step(const SensorFrame& sensors, double t0Ms);
+
+    double leftCommand() const { return decoder_.leftCommand(); }    ///< -1..1
+    double rightCommand() const { return decoder_.rightCommand(); }  ///< -1..1
+    const CompiledNetwork& compiled() const { return compiled_; }
+    const MotorDecoder& motors() const { return decoder_; }
+    /// Spikes of the last step (capacity reserved for every neuron spiking every substep).
+    const std::vector<SpikeEvent>& lastSpikes() const { return spikes_; }
+    /// Motor-neuron spikes in the last step, summed over its substeps, by MotorRole.
+    const std::array<int, 4>& lastMotorSpikes() const { return motorSpikes_; }
+
+private:
+    CompiledNetwork compiled_;
+    MotorDecoder decoder_;
+    double stepMs_ = 1.0;
+    int substeps_ = 1;
+    std::vector<SpikeEvent> spikes_;
+    std::array<int, 4> motorSpikes_{};
+};
+
+}  // namespace arbib

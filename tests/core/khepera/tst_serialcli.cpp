@@ -1,0 +1,226 @@
+// End to end, as a user runs it: `arbib emulate` on a pseudo-terminal in a temporary directory,
+// `arbib run --robot serial:PATH` against it, both as processes. A good run, SIGINT, and each
+// fault (silent robot, garbage, wrong replies, the device vanishing) must end with a clear
+// message and the right exit status in bounded time, with D,0,0 sent whenever the line works.
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <csignal>
+
+#include "sim/TraceIO.h"
+
+namespace {
+const QString kArbib = QStringLiteral(ARBIB_CLI);
+const QString kNetwork = QStringLiteral(ARBIB_SOURCE_DIR "/examples/networks/figure2.json");
+
+QStringList readLines(const QString& path) {
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly))
+        return {};
+    return QString::fromUtf8(f.readAll()).split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+}
+
+/// `arbib emulate` on dir/khepera, logging to dir/emulator.log.
+class Emulator {
+public:
+    Emulator(const QTemporaryDir& dir, const QStringList& extra = {})
+        : link_(dir.filePath(QStringLiteral("khepera"))),
+          log_(dir.filePath(QStringLiteral("emulator.log"))) {
+        proc_.setProgram(kArbib);
+        proc_.setArguments(QStringList{QStringLiteral("emulate"), QStringLiteral("--link"), link_,
+                                       QStringLiteral("--log"), log_, QStringLiteral("--quiet")} +
+                           extra);
+        proc_.start();
+    }
+    ~Emulator() {
+        if (proc_.state() != QProcess::NotRunning) {
+            proc_.kill();
+            proc_.waitForFinished(3000);
+        }
+    }
+    /// Waits for the symlink to appear.
+    bool ready() {
+        for (int i = 0; i < 100 && !QFileInfo::exists(link_); ++i) QTest::qWait(50);
+        return QFileInfo::exists(link_);
+    }
+    QStringList commands() const {
+        QStringList c;
+        for (const QString& l : readLines(log_)) c << l.section(QLatin1Char(' '), 1);
+        return c;
+    }
+    QProcess& process() { return proc_; }
+    const QString& link() const { return link_; }
+
+private:
+    QString link_;
+    QString log_;
+    QProcess proc_;
+};
+
+struct Run {
+    int exitCode = -1;
+    bool finished = false;
+    QString stdErr;
+    QString stdOut;
+    qint64 ms = 0;
+};
+
+Run runArbib(const QStringList& args, int maxMs,
+             const std::function<void(QProcess&)>& during = {}) {
+    QProcess p;
+    p.start(kArbib, args);
+    QElapsedTimer clock;
+    clock.start();
+    Run r;
+    if (!p.waitForStarted(5000))
+        return r;
+    if (during)
+        during(p);
+    r.finished = p.waitForFinished(maxMs);
+    if (!r.finished) {
+        p.kill();
+        p.waitForFinished(3000);
+    }
+    r.ms = clock.elapsed();
+    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+    r.stdErr = QString::fromUtf8(p.readAllStandardError());
+    r.stdOut = QString::fromUtf8(p.readAllStandardOutput());
+    return r;
+}
+
+QStringList runArgs(const QString& device, const QString& seconds, const QStringList& extra = {}) {
+    return QStringList{QStringLiteral("run"),
+                       QStringLiteral("--robot"),
+                       QStringLiteral("serial:") + device,
+                       QStringLiteral("--network"),
+                       kNetwork,
+                       QStringLiteral("--seconds"),
+                       seconds} +
+           extra;
+}
+}  // namespace
+
+class TestSerialCli : public QObject {
+    Q_OBJECT
+private slots:
+    void runDrivesTheEmulatorAndStopsTheRobot() {
+        QTemporaryDir dir;
+        Emulator emu(dir, {QStringLiteral("--baud-delay"), QStringLiteral("38400")});
+        QVERIFY(emu.ready());
+        const QString trace = dir.filePath(QStringLiteral("trace.csv"));
+        const Run r = runArbib(
+            runArgs(emu.link(), QStringLiteral("3"), {QStringLiteral("--trace"), trace}), 15000);
+        QVERIFY2(r.finished && r.exitCode == 0, qPrintable(r.stdErr));
+        QVERIFY2(r.stdOut.contains(QStringLiteral("loop rate")), qPrintable(r.stdOut));
+        const arbib::TraceData t = arbib::readTraceFile(trace);
+        QVERIFY2(t.rows.size() >= 60,
+                 qPrintable(QString::number(t.rows.size())));  // >= 20 Hz over 3 s
+        QVERIFY(t.rows.back().timeS < 3.2);
+        // Raw ambient-light readings arrive (a Khepera never reads 0 everywhere in the dark).
+        bool sawSomething = false;
+        for (const auto& row : t.rows) {
+            for (double v : row.sensors.light) sawSomething |= v > 0;
+        }
+        QVERIFY(sawSomething);
+        const QStringList cmds = emu.commands();
+        QCOMPARE(cmds.first(), QStringLiteral("B"));
+        QCOMPARE(cmds.last(), QStringLiteral("D,0,0"));
+        // Emulator exits cleanly on SIGTERM and removes its link.
+        ::kill(static_cast<pid_t>(emu.process().processId()), SIGTERM);
+        QVERIFY(emu.process().waitForFinished(5000));
+        QCOMPARE(emu.process().exitCode(), 0);
+        QVERIFY(!QFileInfo::exists(emu.link()));
+    }
+
+    void sigintStopsTheRobotAndExits() {
+        QTemporaryDir dir;
+        Emulator emu(dir);
+        QVERIFY(emu.ready());
+        const Run r = runArbib(runArgs(emu.link(), QStringLiteral("60")), 10000, [](QProcess& p) {
+            QTest::qWait(1500);
+            ::kill(static_cast<pid_t>(p.processId()), SIGINT);
+        });
+        QVERIFY2(r.finished, "arbib run did not exit after SIGINT");
+        QCOMPARE(r.exitCode, 128 + SIGINT);
+        QVERIFY(r.ms < 6000);
+        QVERIFY2(r.stdErr.contains(QStringLiteral("D,0,0")), qPrintable(r.stdErr));
+        QTest::qWait(100);
+        QCOMPARE(emu.commands().last(), QStringLiteral("D,0,0"));
+    }
+
+    void silentRobotFailsClearly() {
+        QTemporaryDir dir;
+        Emulator emu(dir, {QStringLiteral("--fault"), QStringLiteral("silent")});
+        QVERIFY(emu.ready());
+        const Run r = runArbib(runArgs(emu.link(), QStringLiteral("10")), 10000);
+        QVERIFY2(r.finished, "arbib run hung on a silent robot");
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.stdErr.contains(QStringLiteral("no reply to B")), qPrintable(r.stdErr));
+        QVERIFY(r.ms < 5000);  // 4 attempts of 0.5 s
+    }
+
+    void garbageFailsClearly() {
+        QTemporaryDir dir;
+        Emulator emu(dir, {QStringLiteral("--fault"), QStringLiteral("garbage"),
+                           QStringLiteral("--fault-after"), QStringLiteral("30")});
+        QVERIFY(emu.ready());
+        const Run r = runArbib(runArgs(emu.link(), QStringLiteral("10")), 10000);
+        QVERIFY2(r.finished, "arbib run hung on garbage");
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.stdErr.contains(QStringLiteral("garbage from")), qPrintable(r.stdErr));
+        QTest::qWait(100);
+        QCOMPARE(emu.commands().last(), QStringLiteral("D,0,0"));
+    }
+
+    void wrongReplyLetterFailsClearly() {
+        QTemporaryDir dir;
+        Emulator emu(dir, {QStringLiteral("--fault"), QStringLiteral("wrong-letter"),
+                           QStringLiteral("--fault-after"), QStringLiteral("30")});
+        QVERIFY(emu.ready());
+        const Run r = runArbib(runArgs(emu.link(), QStringLiteral("10")), 10000);
+        QVERIFY2(r.finished, "arbib run hung on wrong replies");
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.stdErr.contains(QStringLiteral("wrong reply from")), qPrintable(r.stdErr));
+        QTest::qWait(100);
+        QCOMPARE(emu.commands().last(), QStringLiteral("D,0,0"));
+    }
+
+    void vanishingDeviceFailsClearly() {
+        QTemporaryDir dir;
+        Emulator emu(dir);
+        QVERIFY(emu.ready());
+        const QString trace = dir.filePath(QStringLiteral("trace.csv"));
+        const Run r =
+            runArbib(runArgs(emu.link(), QStringLiteral("30"), {QStringLiteral("--trace"), trace}),
+                     10000, [&emu](QProcess&) {
+                         QTest::qWait(1500);
+                         emu.process().kill();  // SIGKILL: no goodbye, the pty just goes
+                     });
+        QVERIFY2(r.finished, "arbib run hung when the device vanished");
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.stdErr.contains(QStringLiteral("went away")), qPrintable(r.stdErr));
+        QVERIFY(r.ms < 6000);
+        // The steps before the loss are kept.
+        QVERIFY(arbib::readTraceFile(trace).rows.size() > 10);
+    }
+
+    void badRobotOptionsAreInputErrors() {
+        const Run a = runArbib({QStringLiteral("run"), QStringLiteral("--robot"),
+                                QStringLiteral("usb"), QStringLiteral("--network"), kNetwork},
+                               5000);
+        QCOMPARE(a.exitCode, 2);
+        const Run b = runArbib(runArgs(QStringLiteral("/dev/null"), QStringLiteral("1"),
+                                       {QStringLiteral("--baud"), QStringLiteral("12345")}),
+                               5000);
+        QCOMPARE(b.exitCode, 2);
+        QVERIFY(b.stdErr.contains(QStringLiteral("--baud")));
+        const Run c =
+            runArbib(runArgs(QStringLiteral("/nonexistent/tty"), QStringLiteral("1")), 5000);
+        QCOMPARE(c.exitCode, 1);
+        QVERIFY2(c.stdErr.contains(QStringLiteral("cannot open /nonexistent/tty")),
+                 qPrintable(c.stdErr));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestSerialCli)
+#include "tst_serialcli.moc"

@@ -1,0 +1,140 @@
+// The evolution worker: a small job starts, reports generations, pauses, resumes from its
+// checkpoint, stops and is destroyed without deadlock; the GUI thread's event loop keeps
+// running while it works (latency probe); the files are those of `arbib evolve`.
+#include <QDir>
+#include <QElapsedTimer>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTimer>
+
+#include "evolution/EvolutionController.h"
+#include "evolution/EvolutionPanel.h"
+#include "world/BuiltinWorlds.h"
+
+using namespace arbib;
+
+namespace {
+
+EvolutionConfig smallConfig(int generations) {
+    EvolutionConfig c;
+    c.populationSize = 10;
+    c.generations = generations;
+    c.runs = 1;
+    c.seed = 5;
+    c.evaluation.steps = 150;
+    c.evaluation.trials = 1;
+    return c;
+}
+
+/// Largest delay (ms) of a 5 ms timer on this thread while `until` is false.
+qint64 maxTimerLateness(const std::function<bool()>& until, int timeoutMs) {
+    QElapsedTimer clock;
+    clock.start();
+    qint64 last = 0, worst = 0;
+    QTimer probe;
+    probe.setInterval(5);
+    QObject::connect(&probe, &QTimer::timeout, [&] {
+        const qint64 now = clock.elapsed();
+        worst = std::max(worst, now - last - 5);
+        last = now;
+    });
+    probe.start();
+    while (!until() && clock.elapsed() < timeoutMs) QTest::qWait(5);
+    return worst;
+}
+
+}  // namespace
+
+class TestEvolutionWorker : public QObject {
+    Q_OBJECT
+private slots:
+    void runsToTheEndWritingTheJobFiles();
+    void pausesResumesAndStops();
+    void destroyedWhileRunning();
+    void panelChartsEachGeneration();
+};
+
+void TestEvolutionWorker::runsToTheEndWritingTheJobFiles() {
+    QTemporaryDir dir;
+    EvolutionController c;
+    QSignalSpy generations(&c, &EvolutionController::generationDone);
+    QSignalSpy ended(&c, &EvolutionController::jobEnded);
+    QVERIFY(c.start(smallConfig(4), builtinWorld(QStringLiteral("arena")), dir.path(), 1, false));
+    QCOMPARE(c.state(), EvolutionController::State::Running);
+    const qint64 lateness = maxTimerLateness([&] { return ended.count() > 0; }, 60000);
+    QCOMPARE(ended.count(), 1);
+    QCOMPARE(ended.at(0).at(0).toBool(), true);
+    QVERIFY2(ended.at(0).at(1).toString().isEmpty(), qPrintable(ended.at(0).at(1).toString()));
+    QCOMPARE(generations.count(), 4);
+    const auto last = generations.last().at(0).value<GenerationReport>();
+    QCOMPARE(last.progress.stats.generation, 3);
+    QVERIFY(!last.best.neurons().empty());
+    QVERIFY(QFile::exists(dir.filePath(QStringLiteral("config.json"))));
+    QVERIFY(QFile::exists(dir.filePath(QStringLiteral("run-00/checkpoint.json"))));
+    QVERIFY(QFile::exists(dir.filePath(QStringLiteral("run-00/best-gen-003.json"))));
+    QCOMPARE(c.state(), EvolutionController::State::Idle);
+    qInfo("largest event-loop delay while evolving: %lld ms", lateness);
+    QVERIFY2(lateness < 50, "the GUI thread was blocked");
+}
+
+void TestEvolutionWorker::pausesResumesAndStops() {
+    QTemporaryDir dir;
+    EvolutionController c;
+    QSignalSpy generations(&c, &EvolutionController::generationDone);
+    QSignalSpy ended(&c, &EvolutionController::jobEnded);
+    QVERIFY(c.start(smallConfig(200), builtinWorld(QStringLiteral("arena")), dir.path(), 1, false));
+    QTRY_VERIFY_WITH_TIMEOUT(generations.count() >= 1, 30000);
+    c.pause();
+    QTRY_COMPARE_WITH_TIMEOUT(c.state(), EvolutionController::State::Paused, 30000);
+    const int atPause = static_cast<int>(generations.count());
+    QTest::qWait(300);
+    QCOMPARE(generations.count(), atPause);  // nothing runs while paused
+    c.resume();
+    QCOMPARE(c.state(), EvolutionController::State::Running);
+    QTRY_VERIFY_WITH_TIMEOUT(generations.count() > atPause, 30000);
+    // The resumed job continues where it stopped: generation numbers have no gap.
+    const auto first = generations.at(atPause).at(0).value<GenerationReport>();
+    const auto before = generations.at(atPause - 1).at(0).value<GenerationReport>();
+    QVERIFY(first.progress.stats.generation <= before.progress.stats.generation + 1);
+    c.stop();
+    QTRY_COMPARE_WITH_TIMEOUT(c.state(), EvolutionController::State::Idle, 30000);
+    QCOMPARE(ended.count(), 1);
+    QCOMPARE(ended.at(0).at(0).toBool(), false);
+    // Stopped jobs can be resumed from the directory.
+    QString error;
+    QVERIFY2(c.resumeJob(dir.path(), 1, &error), qPrintable(error));
+    QTRY_VERIFY_WITH_TIMEOUT(generations.count() > atPause + 1, 30000);
+    c.stop();
+    QTRY_COMPARE_WITH_TIMEOUT(c.state(), EvolutionController::State::Idle, 30000);
+}
+
+void TestEvolutionWorker::destroyedWhileRunning() {
+    QTemporaryDir dir;
+    QElapsedTimer clock;
+    {
+        EvolutionController c;
+        QSignalSpy generations(&c, &EvolutionController::generationDone);
+        QVERIFY(c.start(smallConfig(500), builtinWorld(QStringLiteral("arena")), dir.path(), 2,
+                        false));
+        QTRY_VERIFY_WITH_TIMEOUT(generations.count() >= 1, 30000);
+        clock.start();
+    }  // cancels and joins
+    QVERIFY2(clock.elapsed() < 5000, "destruction waited for the whole job");
+}
+
+void TestEvolutionWorker::panelChartsEachGeneration() {
+    QTemporaryDir dir;
+    EvolutionPanel panel;
+    panel.setFormConfig(smallConfig(3));
+    panel.setOutputDirectory(dir.filePath(QStringLiteral("job")));
+    QSignalSpy watched(&panel, &EvolutionPanel::watchBest);
+    QSignalSpy ended(&panel.controller(), &EvolutionController::jobEnded);
+    panel.startClicked();
+    QTRY_COMPARE_WITH_TIMEOUT(ended.count(), 1, 60000);
+    QCOMPARE(panel.chartedGenerations(), 3);
+    QCOMPARE(watched.count(), 3);
+}
+
+QTEST_MAIN(TestEvolutionWorker)
+#include "tst_evolutionworker.moc"

@@ -1,0 +1,1235 @@
+<?xml version='1.0' encoding='utf-8'?>
+<TS version="2.1" language="de_DE">
+<context>
+    <name>arbib::ArenaView</name>
+    <message>
+        <source>Wheel: zoom. Drag: pan. Double-click: fit to window.</source>
+        <translation>Mausrad: Zoom. Ziehen: verschieben. Doppelklick: an Fenster anpassen.</translation>
+    </message>
+</context>
+<context>
+    <name>arbib::DiagramExport</name>
+    <message>
+        <source>Cannot write %1: %2</source>
+        <translation>%1 kann nicht geschrieben werden: %2</translation>
+    </message>
+    <message>
+        <source>Network diagram</source>
+        <translation>Netzdiagramm</translation>
+    </message>
+    <message>
+        <source>Written by ARBIB Workbench</source>
+        <translation>Geschrieben von ARBIB Workbench</translation>
+    </message>
+</context>
+<context>
+    <name>arbib::DiagramScene</name>
+    <message>
+        <source>Automatic layout</source>
+        <translation>Automatische Anordnung</translation>
+    </message>
+</context>
+<context>
+    <name>arbib::EvolutionController</name>
+    <message>
+        <source>has no config.json, so it holds no evolution job</source>
+        <translation>hat keine config.json und enthält daher keinen Evolutionslauf</translation>
+    </message>
+</context>
+<context>
+    <name>arbib::EvolutionPanel</name>
+    <message>
+        <source>IR sensor %1 sum</source>
+        <translation>Summe IR-Sensor %1</translation>
+    </message>
+    <message>
+        <source>light sensor %1 sum</source>
+        <translation>Summe Lichtsensor %1</translation>
+    </message>
+    <message>
+        <source>left forward spikes</source>
+        <translation>Spikes links vorwärts</translation>
+    </message>
+    <message>
+        <source>left reverse spikes</source>
+        <translation>Spikes links rückwärts</translation>
+    </message>
+    <message>
+        <source>right forward spikes</source>
+        <translation>Spikes rechts vorwärts</translation>
+    </message>
+    <message>
+        <source>right reverse spikes</source>
+        <translation>Spikes rechts rückwärts</translation>
+    </message>
+    <message>
+        <source>Setup</source>
+        <translation>Einstellungen</translation>
+    </message>
+    <message>
+        <source>Progress</source>
+        <translation>Fortschritt</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>Starten</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>Pause</translation>
+    </message>
+    <message>
+        <source>Stop</source>
+        <translation>Stoppen</translation>
+    </message>
+    <message>
+        <source>Resume a Job…</source>
+        <translation>Lauf fortsetzen…</translation>
+    </message>
+    <message>
+        <source>Continue an interrupted job from its checkpoints</source>
+        <translation>Einen unterbrochenen Lauf ab seinen Sicherungspunkten fortsetzen</translation>
+    </message>
+    <message>
+        <source>Watch the best</source>
+        <translation>Bestes zeigen</translation>
+    </message>
+    <message>
+        <source>Each generation's best network drives the robot in the arena</source>
+        <translation>Das beste Netz jeder Generation steuert den Roboter in der Arena</translation>
+    </message>
+    <message>
+        <source>Idle</source>
+        <translation>Untätig</translation>
+    </message>
+    <message>
+        <source>Control steps of 30 ms per trial</source>
+        <translation>Steuerschritte zu 30 ms je Versuch</translation>
+    </message>
+    <message>
+        <source>A built-in world, or the path of a world file</source>
+        <translation>Eine eingebaute Welt oder der Pfad einer Weltdatei</translation>
+    </message>
+    <message>
+        <source>all cores (%1)</source>
+        <translation>alle Kerne (%1)</translation>
+    </message>
+    <message>
+        <source>Population</source>
+        <translation>Population</translation>
+    </message>
+    <message>
+        <source>Generations</source>
+        <translation>Generationen</translation>
+    </message>
+    <message>
+        <source>Runs</source>
+        <translation>Durchläufe</translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation>Startwert</translation>
+    </message>
+    <message>
+        <source>Steps per trial</source>
+        <translation>Schritte je Versuch</translation>
+    </message>
+    <message>
+        <source>World</source>
+        <translation>Welt</translation>
+    </message>
+    <message>
+        <source>Threads</source>
+        <translation>Threads</translation>
+    </message>
+    <message>
+        <source>…</source>
+        <translation>…</translation>
+    </message>
+    <message>
+        <source>Output Directory</source>
+        <translation>Ausgabeverzeichnis</translation>
+    </message>
+    <message>
+        <source>Output</source>
+        <translation>Ausgabe</translation>
+    </message>
+    <message>
+        <source>Fitness coefficients k0..k19</source>
+        <translation>Fitness-Koeffizienten k0..k19</translation>
+    </message>
+    <message>
+        <source>value</source>
+        <translation>Wert</translation>
+    </message>
+    <message>
+        <source>weighs</source>
+        <translation>gewichtet</translation>
+    </message>
+    <message>
+        <source>Obstacle-avoidance defaults</source>
+        <translation>Standardwerte (Hindernisvermeidung)</translation>
+    </message>
+    <message>
+        <source>generation</source>
+        <translation>Generation</translation>
+    </message>
+    <message>
+        <source>fitness a_j</source>
+        <translation>Fitness a_j</translation>
+    </message>
+    <message>
+        <source>best</source>
+        <translation>bestes</translation>
+    </message>
+    <message>
+        <source>mean</source>
+        <translation>Mittel</translation>
+    </message>
+    <message>
+        <source>min</source>
+        <translation>Min</translation>
+    </message>
+    <message>
+        <source>mean size</source>
+        <translation>mittlere Größe</translation>
+    </message>
+    <message>
+        <source>neurons</source>
+        <translation>Neuronen</translation>
+    </message>
+    <message>
+        <source>synapses</source>
+        <translation>Synapsen</translation>
+    </message>
+    <message>
+        <source>Load Best into Editor</source>
+        <translation>Bestes in den Editor laden</translation>
+    </message>
+    <message>
+        <source>evolution settings</source>
+        <translation>Evolutionseinstellungen</translation>
+    </message>
+    <message>
+        <source>Cannot start the evolution</source>
+        <translation>Evolution kann nicht gestartet werden</translation>
+    </message>
+    <message>
+        <source>Replace the job?</source>
+        <translation>Lauf ersetzen?</translation>
+    </message>
+    <message>
+        <source>%1 already holds files. Replace them with a new job?</source>
+        <translation>%1 enthält bereits Dateien. Durch einen neuen Lauf ersetzen?</translation>
+    </message>
+    <message>
+        <source>Resume an Evolution Job</source>
+        <translation>Einen Evolutionslauf fortsetzen</translation>
+    </message>
+    <message>
+        <source>Cannot resume the job</source>
+        <translation>Lauf kann nicht fortgesetzt werden</translation>
+    </message>
+    <message>
+        <source>Resume</source>
+        <translation>Fortsetzen</translation>
+    </message>
+    <message>
+        <source>Running in %1</source>
+        <translation>Läuft in %1</translation>
+    </message>
+    <message>
+        <source>Pausing after the evaluation in progress…</source>
+        <translation>Pause nach der laufenden Auswertung…</translation>
+    </message>
+    <message>
+        <source>Paused; the job continues from its last checkpoint on Resume.</source>
+        <translation>Angehalten; der Lauf setzt bei „Fortsetzen“ am letzten Sicherungspunkt fort.</translation>
+    </message>
+    <message>
+        <source>Stopping…</source>
+        <translation>Wird gestoppt…</translation>
+    </message>
+    <message>
+        <source>run %1/%2, generation %3/%4</source>
+        <translation>Durchlauf %1/%2, Generation %3/%4</translation>
+    </message>
+    <message>
+        <source>Generation %1: best %2, mean %3, %4 s</source>
+        <translation>Generation %1: bestes %2, Mittel %3, %4 s</translation>
+    </message>
+    <message>
+        <source>run %1, generation %2: best %3</source>
+        <translation>Durchlauf %1, Generation %2: bestes %3</translation>
+    </message>
+    <message>
+        <source>best of generation %1</source>
+        <translation>bestes der Generation %1</translation>
+    </message>
+    <message>
+        <source>Failed: %1</source>
+        <translation>Fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>Evolution failed</source>
+        <translation>Evolution fehlgeschlagen</translation>
+    </message>
+    <message>
+        <source>Finished; the files are in %1</source>
+        <translation>Fertig; die Dateien liegen in %1</translation>
+    </message>
+    <message>
+        <source>Stopped; "Resume a Job…" continues it from %1</source>
+        <translation>Gestoppt; „Lauf fortsetzen…“ setzt ihn aus %1 fort</translation>
+    </message>
+    <message>
+        <source>Cannot open the network</source>
+        <translation>Netz kann nicht geöffnet werden</translation>
+    </message>
+</context>
+<context>
+    <name>arbib::LivePlots</name>
+    <message>
+        <source>time (s)</source>
+        <translation>Zeit (s)</translation>
+    </message>
+    <message>
+        <source>neuron</source>
+        <translation>Neuron</translation>
+    </message>
+    <message>
+        <source>V (mV)</source>
+        <translation>V (mV)</translation>
+    </message>
+    <message>
+        <source>sensor</source>
+        <translation>Sensor</translation>
+    </message>
+    <message>
+        <source>Window</source>
+        <translation>Fenster</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source>Traced Neurons</source>
+        <translation>Gezeigte Neuronen</translation>
+    </message>
+    <message>
+        <source>Sensors</source>
+        <translation>Sensoren</translation>
+    </message>
+    <message>
+        <source>IR proximity</source>
+        <translation>IR-Nähe</translation>
+    </message>
+    <message>
+        <source>Ambient light</source>
+        <translation>Umgebungslicht</translation>
+    </message>
+    <message>
+        <source>Export…</source>
+        <translation>Exportieren…</translation>
+    </message>
+    <message>
+        <source>Save the plots as PNG or PDF</source>
+        <translation>Die Diagramme als PNG oder PDF speichern</translation>
+    </message>
+    <message>
+        <source>wheel (mm/s)</source>
+        <translation>Rad (mm/s)</translation>
+    </message>
+    <message>
+        <source>left wheel</source>
+        <translation>linkes Rad</translation>
+    </message>
+    <message>
+        <source>right wheel</source>
+        <translation>rechtes Rad</translation>
+    </message>
+    <message>
+        <source>%1 (#%2)</source>
+        <translation>%1 (Nr. %2)</translation>
+    </message>
+    <message>
+        <source>IR (0..1023)</source>
+        <translation>IR (0..1023)</translation>
+    </message>
+    <message>
+        <source>light (raw)</source>
+        <translation>Licht (roh)</translation>
+    </message>
+    <message>
+        <source>Cannot write %1: %2</source>
+        <translation>%1 kann nicht geschrieben werden: %2</translation>
+    </message>
+    <message>
+        <source>ARBIB live plots</source>
+        <translation>ARBIB-Live-Diagramme</translation>
+    </message>
+    <message>
+        <source>Export Plots</source>
+        <translation>Diagramme exportieren</translation>
+    </message>
+    <message>
+        <source>PDF documents (*.pdf);;PNG pictures (*.png)</source>
+        <translation>PDF-Dokumente (*.pdf);;PNG-Bilder (*.png)</translation>
+    </message>
+    <message>
+        <source>Cannot export the plots</source>
+        <translation>Diagramme können nicht exportiert werden</translation>
+    </message>
+</context>
+<context>
+    <name>arbib::MainWindow</name>
+    <message>
+        <source>(unnamed world)</source>
+        <translation>(unbenannte Welt)</translation>
+    </message>
+    <message>
+        <source>&amp;Start</source>
+        <translation>&amp;Starten</translation>
+    </message>
+    <message>
+        <source>Start or pause the simulation (Space)</source>
+        <translation>Simulation starten oder anhalten (Leertaste)</translation>
+    </message>
+    <message>
+        <source>S&amp;tep</source>
+        <translation>&amp;Schritt</translation>
+    </message>
+    <message>
+        <source>Advance one control step (.)</source>
+        <translation>Einen Steuerschritt weiter (.)</translation>
+    </message>
+    <message>
+        <source>&amp;Reset</source>
+        <translation>&amp;Zurücksetzen</translation>
+    </message>
+    <message>
+        <source>Robot back to the start, network at rest, counters to zero (Ctrl+R)</source>
+        <translation>Roboter zurück zum Start, Netz in Ruhe, Zähler auf null (Strg+R)</translation>
+    </message>
+    <message>
+        <source>Open &amp;Network...</source>
+        <translation>&amp;Netz öffnen…</translation>
+    </message>
+    <message>
+        <source>Open &amp;World...</source>
+        <translation>&amp;Welt öffnen…</translation>
+    </message>
+    <message>
+        <source>Open an ARBIB world (.json) or import a Khepera Simulator world (.world)</source>
+        <translation>Eine ARBIB-Welt (.json) öffnen oder eine Khepera-Simulator-Welt (.world) importieren</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Beenden</translation>
+    </message>
+    <message>
+        <source>&amp;Fit to Window</source>
+        <translation>An &amp;Fenster anpassen</translation>
+    </message>
+    <message>
+        <source>Show &amp;Trail</source>
+        <translation>&amp;Spur anzeigen</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;Datei</translation>
+    </message>
+    <message>
+        <source>New &amp;World</source>
+        <translation>Neue &amp;Welt</translation>
+    </message>
+    <message>
+        <source>Save World</source>
+        <translation>Welt speichern</translation>
+    </message>
+    <message>
+        <source>Save World As…</source>
+        <translation>Welt speichern unter…</translation>
+    </message>
+    <message>
+        <source>Open &amp;Recent</source>
+        <translation>&amp;Zuletzt geöffnet</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>&amp;Bearbeiten</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>&amp;Rückgängig</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>&amp;Wiederholen</translation>
+    </message>
+    <message>
+        <source>Automatic &amp;Layout of the Diagram</source>
+        <translation>Automatische &amp;Anordnung des Diagramms</translation>
+    </message>
+    <message>
+        <source>&amp;Simulation</source>
+        <translation>&amp;Simulation</translation>
+    </message>
+    <message>
+        <source>&amp;World</source>
+        <translation>&amp;Welt</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>&amp;Ansicht</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>&amp;Hilfe</translation>
+    </message>
+    <message>
+        <source>&amp;About ARBIB Workbench</source>
+        <translation>&amp;Über ARBIB Workbench</translation>
+    </message>
+    <message>
+        <source>&amp;Language</source>
+        <translation>&amp;Sprache</translation>
+    </message>
+    <message>
+        <source>System Default</source>
+        <translation>Systemsprache</translation>
+    </message>
+    <message>
+        <source>Language</source>
+        <translation>Sprache</translation>
+    </message>
+    <message>
+        <source>The language changes when the workbench is restarted.</source>
+        <translation>Die Sprache ändert sich beim nächsten Start.</translation>
+    </message>
+    <message>
+        <source>Simulation</source>
+        <translation>Simulation</translation>
+    </message>
+    <message>
+        <source> Speed </source>
+        <translation> Geschwindigkeit </translation>
+    </message>
+    <message>
+        <source>Simulated time per wall-clock second</source>
+        <translation>Simulierte Zeit je echter Sekunde</translation>
+    </message>
+    <message>
+        <source>Real time ×1</source>
+        <translation>Echtzeit ×1</translation>
+    </message>
+    <message>
+        <source>×2</source>
+        <translation>×2</translation>
+    </message>
+    <message>
+        <source>×5</source>
+        <translation>×5</translation>
+    </message>
+    <message>
+        <source>×10</source>
+        <translation>×10</translation>
+    </message>
+    <message>
+        <source>×50</source>
+        <translation>×50</translation>
+    </message>
+    <message>
+        <source>As fast as possible</source>
+        <translation>So schnell wie möglich</translation>
+    </message>
+    <message>
+        <source> World </source>
+        <translation> Welt </translation>
+    </message>
+    <message>
+        <source>Built-in worlds, and the world files opened so far</source>
+        <translation>Eingebaute Welten und bisher geöffnete Weltdateien</translation>
+    </message>
+    <message>
+        <source>World Editor</source>
+        <translation>Welteditor</translation>
+    </message>
+    <message>
+        <source>Evolution</source>
+        <translation>Evolution</translation>
+    </message>
+    <message>
+        <source>Robot</source>
+        <translation>Roboter</translation>
+    </message>
+    <message>
+        <source>Network</source>
+        <translation>Netz</translation>
+    </message>
+    <message>
+        <source>Plots</source>
+        <translation>Diagramme</translation>
+    </message>
+    <message>
+        <source>Running: the edited network</source>
+        <translation>Läuft: das bearbeitete Netz</translation>
+    </message>
+    <message>
+        <source>Running: %1</source>
+        <translation>Läuft: %1</translation>
+    </message>
+    <message>
+        <source>Network loaded from %1</source>
+        <translation>Netz aus %1 geladen</translation>
+    </message>
+    <message>
+        <source>Cannot open the network</source>
+        <translation>Netz kann nicht geöffnet werden</translation>
+    </message>
+    <message>
+        <source>Cannot open the world</source>
+        <translation>Welt kann nicht geöffnet werden</translation>
+    </message>
+    <message>
+        <source>untitled</source>
+        <translation>unbenannt</translation>
+    </message>
+    <message>
+        <source>Cannot save the world</source>
+        <translation>Welt kann nicht gespeichert werden</translation>
+    </message>
+    <message>
+        <source>ARBIB worlds (*.json)</source>
+        <translation>ARBIB-Welten (*.json)</translation>
+    </message>
+    <message>
+        <source>Sensors: Distance</source>
+        <translation>Sensoren: Abstand</translation>
+    </message>
+    <message>
+        <source>Sensors: Light</source>
+        <translation>Sensoren: Licht</translation>
+    </message>
+    <message>
+        <source>Sensors: None</source>
+        <translation>Sensoren: keine</translation>
+    </message>
+    <message>
+        <source>What the labels around the robot show: IR distance, ambient light or nothing (D)</source>
+        <translation>Was die Beschriftungen um den Roboter zeigen: IR-Abstand, Umgebungslicht oder nichts (D)</translation>
+    </message>
+    <message>
+        <source>Open Network</source>
+        <translation>Netz öffnen</translation>
+    </message>
+    <message>
+        <source>ARBIB networks (*.json);;All files (*)</source>
+        <translation>ARBIB-Netze (*.json);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Open World</source>
+        <translation>Welt öffnen</translation>
+    </message>
+    <message>
+        <source>Worlds (*.json *.world);;ARBIB worlds (*.json);;Khepera Simulator worlds (*.world);;All files (*)</source>
+        <translation>Welten (*.json *.world);;ARBIB-Welten (*.json);;Khepera-Simulator-Welten (*.world);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Step %1</source>
+        <translation>Schritt %1</translation>
+    </message>
+    <message>
+        <source>t = %1 s</source>
+        <translation>t = %1 s</translation>
+    </message>
+    <message>
+        <source>Collisions: %1 steps (touching)</source>
+        <translation>Kollisionen: %1 Schritte (Berührung)</translation>
+    </message>
+    <message>
+        <source>Collisions: %1 steps</source>
+        <translation>Kollisionen: %1 Schritte</translation>
+    </message>
+    <message>
+        <source>&amp;Pause</source>
+        <translation>&amp;Pause</translation>
+    </message>
+    <message>
+        <source>Running</source>
+        <translation>Läuft</translation>
+    </message>
+    <message>
+        <source>Paused</source>
+        <translation>Angehalten</translation>
+    </message>
+    <message>
+        <source>ARBIB Workbench</source>
+        <translation>ARBIB Workbench</translation>
+    </message>
+    <message>
+        <source> — world %1</source>
+        <translation> — Welt %1</translation>
+    </message>
+    <message>
+        <source> — network %1</source>
+        <translation> — Netz %1</translation>
+    </message>
+    <message>
+        <source>Network: %1</source>
+        <translation>Netz: %1</translation>
+    </message>
+    <message>
+        <source>World: %1</source>
+        <translation>Welt: %1</translation>
+    </message>
+    <message>
+        <source>Unsaved network</source>
+        <translation>Ungespeichertes Netz</translation>
+    </message>
+    <message>
+        <source>The network has unsaved changes. Save them before quitting?</source>
+        <translation>Das Netz hat ungespeicherte Änderungen. Vor dem Beenden speichern?</translation>
+    </message>
+    <message>
+        <source>About ARBIB Workbench</source>
+        <translation>Über ARBIB Workbench</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;&lt;b&gt;ARBIB Workbench&lt;/b&gt; %1&lt;/p&gt;&lt;p&gt;Evolves, runs and shows spiking nervous systems for a simulated Khepera robot, after French &amp;amp; Damper, GECCO 2001, in the spirit of Michel's Khepera Simulator.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;&lt;b&gt;ARBIB Workbench&lt;/b&gt; %1&lt;/p&gt;&lt;p&gt;Entwickelt, startet und zeigt Nervensysteme aus spikenden Neuronen für einen simulierten Khepera-Roboter, nach French &amp;amp; Damper, GECCO 2001, im Geist von Michels Khepera Simulator.&lt;/p&gt;</translation>
+    </message>
+</context>
+<context>
+    <name>arbib::NetworkCommands</name>
+    <message>
+        <source>Add %1 neuron</source>
+        <translation>Neuron (%1) hinzufügen</translation>
+    </message>
+    <message>
+        <source>Connect %1 to %2</source>
+        <translation>%1 mit %2 verbinden</translation>
+    </message>
+    <message>
+        <source>Delete synapse %1</source>
+        <translation>Synapse %1 löschen</translation>
+    </message>
+    <message>
+        <source>Delete neuron %1</source>
+        <translation>Neuron %1 löschen</translation>
+    </message>
+    <message>
+        <source>Delete %1 items</source>
+        <translation>%1 Elemente löschen</translation>
+    </message>
+    <message>
+        <source>Edit neuron %1</source>
+        <translation>Neuron %1 bearbeiten</translation>
+    </message>
+    <message>
+        <source>Edit synapse %1</source>
+        <translation>Synapse %1 bearbeiten</translation>
+    </message>
+    <message>
+        <source>Move neuron %1</source>
+        <translation>Neuron %1 verschieben</translation>
+    </message>
+    <message>
+        <source>Move neurons</source>
+        <translation>Neuronen verschieben</translation>
+    </message>
+</context>
+<context>
+    <name>arbib::NetworkEditor</name>
+    <message>
+        <source>Network</source>
+        <translation>Netz</translation>
+    </message>
+    <message>
+        <source>Add Neuron</source>
+        <translation>Neuron hinzufügen</translation>
+    </message>
+    <message>
+        <source>IR sensory neuron, direct</source>
+        <translation>IR-Sinnesneuron, direkt</translation>
+    </message>
+    <message>
+        <source>IR sensory neuron, inverse</source>
+        <translation>IR-Sinnesneuron, invers</translation>
+    </message>
+    <message>
+        <source>Light sensory neuron, direct</source>
+        <translation>Licht-Sinnesneuron, direkt</translation>
+    </message>
+    <message>
+        <source>Light sensory neuron, inverse</source>
+        <translation>Licht-Sinnesneuron, invers</translation>
+    </message>
+    <message>
+        <source>Interneuron</source>
+        <translation>Interneuron</translation>
+    </message>
+    <message>
+        <source>Reflex interneuron</source>
+        <translation>Reflex-Interneuron</translation>
+    </message>
+    <message>
+        <source>Motor neuron, left forward</source>
+        <translation>Motorneuron, links vorwärts</translation>
+    </message>
+    <message>
+        <source>Motor neuron, left reverse</source>
+        <translation>Motorneuron, links rückwärts</translation>
+    </message>
+    <message>
+        <source>Motor neuron, right forward</source>
+        <translation>Motorneuron, rechts vorwärts</translation>
+    </message>
+    <message>
+        <source>Motor neuron, right reverse</source>
+        <translation>Motorneuron, rechts rückwärts</translation>
+    </message>
+    <message>
+        <source>Connect</source>
+        <translation>Verbinden</translation>
+    </message>
+    <message>
+        <source>Drag from one neuron to another to add a synapse (or hold Shift while dragging)</source>
+        <translation>Von einem Neuron zu einem anderen ziehen, um eine Synapse hinzuzufügen (oder beim Ziehen Umschalt halten)</translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation>Löschen</translation>
+    </message>
+    <message>
+        <source>Auto Layout</source>
+        <translation>Auto-Anordnung</translation>
+    </message>
+    <message>
+        <source>Sensors on top, interneurons in the middle, motors below</source>
+        <translation>Sensoren oben, Interneuronen in der Mitte, Motoren unten</translation>
+    </message>
+    <message>
+        <source>Fit</source>
+        <translation>Einpassen</translation>
+    </message>
+    <message>
+        <source>Export…</source>
+        <translation>Exportieren…</translation>
+    </message>
+    <message>
+        <source>Save the diagram as a PNG or SVG picture</source>
+        <translation>Das Diagramm als PNG- oder SVG-Bild speichern</translation>
+    </message>
+    <message>
+        <source>&amp;New Network</source>
+        <translation>&amp;Neues Netz</translation>
+    </message>
+    <message>
+        <source>&amp;Save Network</source>
+        <translation>Netz &amp;speichern</translation>
+    </message>
+    <message>
+        <source>Save Network &amp;As…</source>
+        <translation>Netz speichern &amp;unter…</translation>
+    </message>
+    <message>
+        <source>Cannot save the network</source>
+        <translation>Netz kann nicht gespeichert werden</translation>
+    </message>
+    <message>
+        <source>Save Network</source>
+        <translation>Netz speichern</translation>
+    </message>
+    <message>
+        <source>ARBIB networks (*.json)</source>
+        <translation>ARBIB-Netze (*.json)</translation>
+    </message>
+    <message>
+        <source>Export Diagram</source>
+        <translation>Diagramm exportieren</translation>
+    </message>
+    <message>
+        <source>SVG pictures (*.svg);;PNG pictures (*.png)</source>
+        <translation>SVG-Bilder (*.svg);;PNG-Bilder (*.png)</translation>
+    </message>
+    <message>
+        <source>Cannot export the diagram</source>
+        <translation>Diagramm kann nicht exportiert werden</translation>
+    </message>
+</context>
+<context>
+    <name>arbib::NeuronItem</name>
+    <message>
+        <source>Neuron %1 (%2)</source>
+        <translation>Neuron %1 (%2)</translation>
+    </message>
+    <message>
+        <source>, %1 sensor %2, %3 mode</source>
+        <translation>, Sensor %1 %2, Modus %3</translation>
+    </message>
+    <message>
+        <source>direct</source>
+        <translation>direkt</translation>
+    </message>
+    <message>
+        <source>inverse</source>
+        <translation>invers</translation>
+    </message>
+</context>
+<context>
+    <name>arbib::PropertyPanel</name>
+    <message>
+        <source>Select a neuron or a synapse to edit it.
+
+Drag a neuron to move it; Shift+drag from one neuron to another (or use Connect) to add a synapse.</source>
+        <translation>Ein Neuron oder eine Synapse auswählen, um es zu bearbeiten.
+
+Ein Neuron ziehen, um es zu verschieben; Umschalt+Ziehen von einem Neuron zu einem anderen (oder „Verbinden“) fügt eine Synapse hinzu.</translation>
+    </message>
+    <message>
+        <source>Sensory</source>
+        <translation>Sinnesneuron</translation>
+    </message>
+    <message>
+        <source>Interneuron</source>
+        <translation>Interneuron</translation>
+    </message>
+    <message>
+        <source>Reflex interneuron</source>
+        <translation>Reflex-Interneuron</translation>
+    </message>
+    <message>
+        <source>Motor</source>
+        <translation>Motor</translation>
+    </message>
+    <message>
+        <source>Kind</source>
+        <translation>Art</translation>
+    </message>
+    <message>
+        <source>IR proximity</source>
+        <translation>IR-Nähe</translation>
+    </message>
+    <message>
+        <source>Ambient light</source>
+        <translation>Umgebungslicht</translation>
+    </message>
+    <message>
+        <source>Sensor</source>
+        <translation>Sensor</translation>
+    </message>
+    <message>
+        <source>Position</source>
+        <translation>Position</translation>
+    </message>
+    <message>
+        <source>Direct</source>
+        <translation>Direkt</translation>
+    </message>
+    <message>
+        <source>Inverse</source>
+        <translation>Invers</translation>
+    </message>
+    <message>
+        <source>Direct: fires in proportion to the stimulus; inverse: to its absence</source>
+        <translation>Direkt: feuert proportional zum Reiz; invers: zu seinem Fehlen</translation>
+    </message>
+    <message>
+        <source>Mode</source>
+        <translation>Modus</translation>
+    </message>
+    <message>
+        <source> mV</source>
+        <translation> mV</translation>
+    </message>
+    <message>
+        <source>Depolarisation at full stimulus (V∞ − E_L)</source>
+        <translation>Depolarisation bei vollem Reiz (V∞ − E_L)</translation>
+    </message>
+    <message>
+        <source>Sensor gain</source>
+        <translation>Sensorverstärkung</translation>
+    </message>
+    <message>
+        <source>Left forward</source>
+        <translation>Links vorwärts</translation>
+    </message>
+    <message>
+        <source>Left reverse</source>
+        <translation>Links rückwärts</translation>
+    </message>
+    <message>
+        <source>Right forward</source>
+        <translation>Rechts vorwärts</translation>
+    </message>
+    <message>
+        <source>Right reverse</source>
+        <translation>Rechts rückwärts</translation>
+    </message>
+    <message>
+        <source> ms</source>
+        <translation> ms</translation>
+    </message>
+    <message>
+        <source>Resting E_L</source>
+        <translation>Ruhepotential E_L</translation>
+    </message>
+    <message>
+        <source>Threshold V_th</source>
+        <translation>Schwelle V_th</translation>
+    </message>
+    <message>
+        <source>Reset V_reset</source>
+        <translation>Rücksetzwert V_reset</translation>
+    </message>
+    <message>
+        <source>Time constant τ_m</source>
+        <translation>Zeitkonstante τ_m</translation>
+    </message>
+    <message>
+        <source>Refractory t_ref</source>
+        <translation>Refraktärzeit t_ref</translation>
+    </message>
+    <message>
+        <source>Label</source>
+        <translation>Beschriftung</translation>
+    </message>
+    <message>
+        <source>Positive: excitatory; negative: inhibitory</source>
+        <translation>Positiv: erregend; negativ: hemmend</translation>
+    </message>
+    <message>
+        <source> step(s)</source>
+        <translation> Schritt(e)</translation>
+    </message>
+    <message>
+        <source>Weight</source>
+        <translation>Gewicht</translation>
+    </message>
+    <message>
+        <source>Delay</source>
+        <translation>Verzögerung</translation>
+    </message>
+    <message>
+        <source>Neuron %1</source>
+        <translation>Neuron %1</translation>
+    </message>
+    <message>
+        <source>Synapse %1: neuron %2 → neuron %3</source>
+        <translation>Synapse %1: Neuron %2 → Neuron %3</translation>
+    </message>
+</context>
+<context>
+    <name>arbib::RobotPanel</name>
+    <message>
+        <source>left 90°</source>
+        <translation>links 90°</translation>
+    </message>
+    <message>
+        <source>left 45°</source>
+        <translation>links 45°</translation>
+    </message>
+    <message>
+        <source>left 10°</source>
+        <translation>links 10°</translation>
+    </message>
+    <message>
+        <source>right 10°</source>
+        <translation>rechts 10°</translation>
+    </message>
+    <message>
+        <source>right 45°</source>
+        <translation>rechts 45°</translation>
+    </message>
+    <message>
+        <source>right 90°</source>
+        <translation>rechts 90°</translation>
+    </message>
+    <message>
+        <source>back right</source>
+        <translation>hinten rechts</translation>
+    </message>
+    <message>
+        <source>back left</source>
+        <translation>hinten links</translation>
+    </message>
+    <message>
+        <source>IR proximity</source>
+        <translation>IR-Nähe</translation>
+    </message>
+    <message>
+        <source>Raw IR value, 0 (nothing) to 1023 (touching)</source>
+        <translation>IR-Rohwert, 0 (nichts) bis 1023 (Berührung)</translation>
+    </message>
+    <message>
+        <source>Ambient light</source>
+        <translation>Umgebungslicht</translation>
+    </message>
+    <message>
+        <source>Raw light value, ~50 (bright) to ~500 (dark); the bar shows brightness</source>
+        <translation>Licht-Rohwert, ~50 (hell) bis ~500 (dunkel); der Balken zeigt die Helligkeit</translation>
+    </message>
+    <message>
+        <source>Wheel speeds (mm/s)</source>
+        <translation>Radgeschwindigkeiten (mm/s)</translation>
+    </message>
+    <message>
+        <source>left</source>
+        <translation>links</translation>
+    </message>
+    <message>
+        <source>right</source>
+        <translation>rechts</translation>
+    </message>
+    <message>
+        <source>x %1 mm, y %2 mm, heading %3°</source>
+        <translation>x %1 mm, y %2 mm, Richtung %3°</translation>
+    </message>
+</context>
+<context>
+    <name>arbib::SynapseItem</name>
+    <message>
+        <source>Synapse %1: %2 → %3, %4 mV, delay %5 step(s)</source>
+        <translation>Synapse %1: %2 → %3, %4 mV, Verzögerung %5 Schritt(e)</translation>
+    </message>
+</context>
+<context>
+    <name>arbib::WorldCommands</name>
+    <message>
+        <source>Add %1</source>
+        <translation>%1 hinzufügen</translation>
+    </message>
+    <message>
+        <source>Delete object %1</source>
+        <translation>Objekt %1 löschen</translation>
+    </message>
+    <message>
+        <source>Change %1</source>
+        <translation>%1 ändern</translation>
+    </message>
+    <message>
+        <source>Move the robot</source>
+        <translation>Roboter verschieben</translation>
+    </message>
+</context>
+<context>
+    <name>arbib::WorldEditor</name>
+    <message>
+        <source>&amp;Edit World</source>
+        <translation>Welt &amp;bearbeiten</translation>
+    </message>
+    <message>
+        <source>Edit the world with the mouse: add, move, rotate and delete objects, drag the robot (right button pans)</source>
+        <translation>Die Welt mit der Maus bearbeiten: Objekte hinzufügen, verschieben, drehen und löschen, den Roboter ziehen (rechte Taste verschiebt die Ansicht)</translation>
+    </message>
+    <message>
+        <source>Select</source>
+        <translation>Auswählen</translation>
+    </message>
+    <message>
+        <source>Wall</source>
+        <translation>Wand</translation>
+    </message>
+    <message>
+        <source>Brick</source>
+        <translation>Ziegel</translation>
+    </message>
+    <message>
+        <source>Lamp</source>
+        <translation>Lampe</translation>
+    </message>
+    <message>
+        <source>Cork</source>
+        <translation>Korken</translation>
+    </message>
+    <message>
+        <source>Turn Left 15°</source>
+        <translation>15° nach links drehen</translation>
+    </message>
+    <message>
+        <source>Turn Right 15°</source>
+        <translation>15° nach rechts drehen</translation>
+    </message>
+    <message>
+        <source>Delete Object</source>
+        <translation>Objekt löschen</translation>
+    </message>
+    <message>
+        <source>Lamp On/Off</source>
+        <translation>Lampe an/aus</translation>
+    </message>
+</context>
+<context>
+    <name>main</name>
+    <message>
+        <source>The example network %1 is missing from this build.</source>
+        <translation>Das Beispielnetz %1 fehlt in diesem Build.</translation>
+    </message>
+    <message>
+        <source>Watch a spiking nervous system drive a simulated Khepera robot.</source>
+        <translation>Zusehen, wie ein spikendes Nervensystem einen simulierten Khepera-Roboter steuert.</translation>
+    </message>
+    <message>
+        <source>Network file to run instead of the Figure 2 example.</source>
+        <translation>Netzdatei, die statt des Beispiels aus Abbildung 2 läuft.</translation>
+    </message>
+    <message>
+        <source>FILE</source>
+        <translation>DATEI</translation>
+    </message>
+    <message>
+        <source>Built-in world name or world file (.json or .world).</source>
+        <translation>Name einer eingebauten Welt oder Weltdatei (.json oder .world).</translation>
+    </message>
+    <message>
+        <source>NAME|FILE</source>
+        <translation>NAME|DATEI</translation>
+    </message>
+    <message>
+        <source>Open paused instead of running.</source>
+        <translation>Angehalten statt laufend öffnen.</translation>
+    </message>
+    <message>
+        <source>User interface language (en, fr, de).</source>
+        <translation>Sprache der Oberfläche (en, fr, de).</translation>
+    </message>
+    <message>
+        <source>CODE</source>
+        <translation>CODE</translation>
+    </message>
+    <message>
+        <source>Start an evolution job with this configuration file.</source>
+        <translation>Einen Evolutionslauf mit dieser Konfigurationsdatei starten.</translation>
+    </message>
+    <message>
+        <source>CONFIG</source>
+        <translation>KONFIG</translation>
+    </message>
+    <message>
+        <source>Output directory of the --evolve job (replaced).</source>
+        <translation>Ausgabeverzeichnis des --evolve-Laufs (wird ersetzt).</translation>
+    </message>
+    <message>
+        <source>DIR</source>
+        <translation>VERZ</translation>
+    </message>
+    <message>
+        <source>Evaluation threads of the --evolve job (0 = all).</source>
+        <translation>Auswertungs-Threads des --evolve-Laufs (0 = alle).</translation>
+    </message>
+    <message>
+        <source>N</source>
+        <translation>N</translation>
+    </message>
+    <message>
+        <source>With --evolve: print generations per second and the event loop's worst delay, then quit.</source>
+        <translation>Mit --evolve: Generationen je Sekunde und die größte Verzögerung der Ereignisschleife ausgeben, dann beenden.</translation>
+    </message>
+    <message>
+        <source>No example network</source>
+        <translation>Kein Beispielnetz</translation>
+    </message>
+</context>
+</TS>

@@ -1,0 +1,1235 @@
+<?xml version='1.0' encoding='utf-8'?>
+<TS version="2.1" language="fr_FR">
+<context>
+    <name>arbib::ArenaView</name>
+    <message>
+        <source>Wheel: zoom. Drag: pan. Double-click: fit to window.</source>
+        <translation>Molette : zoom. Glisser : défiler. Double-clic : ajuster à la fenêtre.</translation>
+    </message>
+</context>
+<context>
+    <name>arbib::DiagramExport</name>
+    <message>
+        <source>Cannot write %1: %2</source>
+        <translation>Impossible d’écrire %1 : %2</translation>
+    </message>
+    <message>
+        <source>Network diagram</source>
+        <translation>Diagramme du réseau</translation>
+    </message>
+    <message>
+        <source>Written by ARBIB Workbench</source>
+        <translation>Écrit par ARBIB Workbench</translation>
+    </message>
+</context>
+<context>
+    <name>arbib::DiagramScene</name>
+    <message>
+        <source>Automatic layout</source>
+        <translation>Disposition automatique</translation>
+    </message>
+</context>
+<context>
+    <name>arbib::EvolutionController</name>
+    <message>
+        <source>has no config.json, so it holds no evolution job</source>
+        <translation>n’a pas de config.json et ne contient donc aucune tâche d’évolution</translation>
+    </message>
+</context>
+<context>
+    <name>arbib::EvolutionPanel</name>
+    <message>
+        <source>IR sensor %1 sum</source>
+        <translation>somme du capteur IR %1</translation>
+    </message>
+    <message>
+        <source>light sensor %1 sum</source>
+        <translation>somme du capteur de lumière %1</translation>
+    </message>
+    <message>
+        <source>left forward spikes</source>
+        <translation>impulsions gauche avant</translation>
+    </message>
+    <message>
+        <source>left reverse spikes</source>
+        <translation>impulsions gauche arrière</translation>
+    </message>
+    <message>
+        <source>right forward spikes</source>
+        <translation>impulsions droite avant</translation>
+    </message>
+    <message>
+        <source>right reverse spikes</source>
+        <translation>impulsions droite arrière</translation>
+    </message>
+    <message>
+        <source>Setup</source>
+        <translation>Réglages</translation>
+    </message>
+    <message>
+        <source>Progress</source>
+        <translation>Progression</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>Démarrer</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>Pause</translation>
+    </message>
+    <message>
+        <source>Stop</source>
+        <translation>Arrêter</translation>
+    </message>
+    <message>
+        <source>Resume a Job…</source>
+        <translation>Reprendre une tâche…</translation>
+    </message>
+    <message>
+        <source>Continue an interrupted job from its checkpoints</source>
+        <translation>Poursuivre une tâche interrompue depuis ses points de reprise</translation>
+    </message>
+    <message>
+        <source>Watch the best</source>
+        <translation>Suivre le meilleur</translation>
+    </message>
+    <message>
+        <source>Each generation's best network drives the robot in the arena</source>
+        <translation>Le meilleur réseau de chaque génération pilote le robot dans l’arène</translation>
+    </message>
+    <message>
+        <source>Idle</source>
+        <translation>Inactif</translation>
+    </message>
+    <message>
+        <source>Control steps of 30 ms per trial</source>
+        <translation>Pas de contrôle de 30 ms par essai</translation>
+    </message>
+    <message>
+        <source>A built-in world, or the path of a world file</source>
+        <translation>Un monde intégré, ou le chemin d’un fichier de monde</translation>
+    </message>
+    <message>
+        <source>all cores (%1)</source>
+        <translation>tous les cœurs (%1)</translation>
+    </message>
+    <message>
+        <source>Population</source>
+        <translation>Population</translation>
+    </message>
+    <message>
+        <source>Generations</source>
+        <translation>Générations</translation>
+    </message>
+    <message>
+        <source>Runs</source>
+        <translation>Exécutions</translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation>Graine</translation>
+    </message>
+    <message>
+        <source>Steps per trial</source>
+        <translation>Pas par essai</translation>
+    </message>
+    <message>
+        <source>World</source>
+        <translation>Monde</translation>
+    </message>
+    <message>
+        <source>Threads</source>
+        <translation>Fils</translation>
+    </message>
+    <message>
+        <source>…</source>
+        <translation>…</translation>
+    </message>
+    <message>
+        <source>Output Directory</source>
+        <translation>Répertoire de sortie</translation>
+    </message>
+    <message>
+        <source>Output</source>
+        <translation>Sortie</translation>
+    </message>
+    <message>
+        <source>Fitness coefficients k0..k19</source>
+        <translation>Coefficients de fitness k0..k19</translation>
+    </message>
+    <message>
+        <source>value</source>
+        <translation>valeur</translation>
+    </message>
+    <message>
+        <source>weighs</source>
+        <translation>pondère</translation>
+    </message>
+    <message>
+        <source>Obstacle-avoidance defaults</source>
+        <translation>Valeurs par défaut (évitement d’obstacles)</translation>
+    </message>
+    <message>
+        <source>generation</source>
+        <translation>génération</translation>
+    </message>
+    <message>
+        <source>fitness a_j</source>
+        <translation>fitness a_j</translation>
+    </message>
+    <message>
+        <source>best</source>
+        <translation>meilleur</translation>
+    </message>
+    <message>
+        <source>mean</source>
+        <translation>moyenne</translation>
+    </message>
+    <message>
+        <source>min</source>
+        <translation>min</translation>
+    </message>
+    <message>
+        <source>mean size</source>
+        <translation>taille moyenne</translation>
+    </message>
+    <message>
+        <source>neurons</source>
+        <translation>neurones</translation>
+    </message>
+    <message>
+        <source>synapses</source>
+        <translation>synapses</translation>
+    </message>
+    <message>
+        <source>Load Best into Editor</source>
+        <translation>Charger le meilleur dans l’éditeur</translation>
+    </message>
+    <message>
+        <source>evolution settings</source>
+        <translation>réglages de l’évolution</translation>
+    </message>
+    <message>
+        <source>Cannot start the evolution</source>
+        <translation>Impossible de lancer l’évolution</translation>
+    </message>
+    <message>
+        <source>Replace the job?</source>
+        <translation>Remplacer la tâche ?</translation>
+    </message>
+    <message>
+        <source>%1 already holds files. Replace them with a new job?</source>
+        <translation>%1 contient déjà des fichiers. Les remplacer par une nouvelle tâche ?</translation>
+    </message>
+    <message>
+        <source>Resume an Evolution Job</source>
+        <translation>Reprendre une tâche d’évolution</translation>
+    </message>
+    <message>
+        <source>Cannot resume the job</source>
+        <translation>Impossible de reprendre la tâche</translation>
+    </message>
+    <message>
+        <source>Resume</source>
+        <translation>Reprendre</translation>
+    </message>
+    <message>
+        <source>Running in %1</source>
+        <translation>En cours dans %1</translation>
+    </message>
+    <message>
+        <source>Pausing after the evaluation in progress…</source>
+        <translation>Pause après l’évaluation en cours…</translation>
+    </message>
+    <message>
+        <source>Paused; the job continues from its last checkpoint on Resume.</source>
+        <translation>En pause ; la tâche reprendra depuis son dernier point de reprise.</translation>
+    </message>
+    <message>
+        <source>Stopping…</source>
+        <translation>Arrêt…</translation>
+    </message>
+    <message>
+        <source>run %1/%2, generation %3/%4</source>
+        <translation>exécution %1/%2, génération %3/%4</translation>
+    </message>
+    <message>
+        <source>Generation %1: best %2, mean %3, %4 s</source>
+        <translation>Génération %1 : meilleur %2, moyenne %3, %4 s</translation>
+    </message>
+    <message>
+        <source>run %1, generation %2: best %3</source>
+        <translation>exécution %1, génération %2 : meilleur %3</translation>
+    </message>
+    <message>
+        <source>best of generation %1</source>
+        <translation>meilleur de la génération %1</translation>
+    </message>
+    <message>
+        <source>Failed: %1</source>
+        <translation>Échec : %1</translation>
+    </message>
+    <message>
+        <source>Evolution failed</source>
+        <translation>L’évolution a échoué</translation>
+    </message>
+    <message>
+        <source>Finished; the files are in %1</source>
+        <translation>Terminé ; les fichiers sont dans %1</translation>
+    </message>
+    <message>
+        <source>Stopped; "Resume a Job…" continues it from %1</source>
+        <translation>Arrêtée ; « Reprendre une tâche… » la poursuit depuis %1</translation>
+    </message>
+    <message>
+        <source>Cannot open the network</source>
+        <translation>Impossible d’ouvrir le réseau</translation>
+    </message>
+</context>
+<context>
+    <name>arbib::LivePlots</name>
+    <message>
+        <source>time (s)</source>
+        <translation>temps (s)</translation>
+    </message>
+    <message>
+        <source>neuron</source>
+        <translation>neurone</translation>
+    </message>
+    <message>
+        <source>V (mV)</source>
+        <translation>V (mV)</translation>
+    </message>
+    <message>
+        <source>sensor</source>
+        <translation>capteur</translation>
+    </message>
+    <message>
+        <source>Window</source>
+        <translation>Fenêtre</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source>Traced Neurons</source>
+        <translation>Neurones tracés</translation>
+    </message>
+    <message>
+        <source>Sensors</source>
+        <translation>Capteurs</translation>
+    </message>
+    <message>
+        <source>IR proximity</source>
+        <translation>Proximité IR</translation>
+    </message>
+    <message>
+        <source>Ambient light</source>
+        <translation>Lumière ambiante</translation>
+    </message>
+    <message>
+        <source>Export…</source>
+        <translation>Exporter…</translation>
+    </message>
+    <message>
+        <source>Save the plots as PNG or PDF</source>
+        <translation>Enregistrer les courbes en PNG ou PDF</translation>
+    </message>
+    <message>
+        <source>wheel (mm/s)</source>
+        <translation>roue (mm/s)</translation>
+    </message>
+    <message>
+        <source>left wheel</source>
+        <translation>roue gauche</translation>
+    </message>
+    <message>
+        <source>right wheel</source>
+        <translation>roue droite</translation>
+    </message>
+    <message>
+        <source>%1 (#%2)</source>
+        <translation>%1 (n° %2)</translation>
+    </message>
+    <message>
+        <source>IR (0..1023)</source>
+        <translation>IR (0..1023)</translation>
+    </message>
+    <message>
+        <source>light (raw)</source>
+        <translation>lumière (brute)</translation>
+    </message>
+    <message>
+        <source>Cannot write %1: %2</source>
+        <translation>Impossible d’écrire %1 : %2</translation>
+    </message>
+    <message>
+        <source>ARBIB live plots</source>
+        <translation>Courbes en direct ARBIB</translation>
+    </message>
+    <message>
+        <source>Export Plots</source>
+        <translation>Exporter les courbes</translation>
+    </message>
+    <message>
+        <source>PDF documents (*.pdf);;PNG pictures (*.png)</source>
+        <translation>Documents PDF (*.pdf);;Images PNG (*.png)</translation>
+    </message>
+    <message>
+        <source>Cannot export the plots</source>
+        <translation>Impossible d’exporter les courbes</translation>
+    </message>
+</context>
+<context>
+    <name>arbib::MainWindow</name>
+    <message>
+        <source>(unnamed world)</source>
+        <translation>(monde sans nom)</translation>
+    </message>
+    <message>
+        <source>&amp;Start</source>
+        <translation>&amp;Démarrer</translation>
+    </message>
+    <message>
+        <source>Start or pause the simulation (Space)</source>
+        <translation>Démarrer ou mettre en pause la simulation (Espace)</translation>
+    </message>
+    <message>
+        <source>S&amp;tep</source>
+        <translation>&amp;Pas</translation>
+    </message>
+    <message>
+        <source>Advance one control step (.)</source>
+        <translation>Avancer d’un pas de contrôle (.)</translation>
+    </message>
+    <message>
+        <source>&amp;Reset</source>
+        <translation>&amp;Réinitialiser</translation>
+    </message>
+    <message>
+        <source>Robot back to the start, network at rest, counters to zero (Ctrl+R)</source>
+        <translation>Robot au départ, réseau au repos, compteurs à zéro (Ctrl+R)</translation>
+    </message>
+    <message>
+        <source>Open &amp;Network...</source>
+        <translation>Ouvrir un &amp;réseau…</translation>
+    </message>
+    <message>
+        <source>Open &amp;World...</source>
+        <translation>Ouvrir un &amp;monde…</translation>
+    </message>
+    <message>
+        <source>Open an ARBIB world (.json) or import a Khepera Simulator world (.world)</source>
+        <translation>Ouvrir un monde ARBIB (.json) ou importer un monde du Khepera Simulator (.world)</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Quitter</translation>
+    </message>
+    <message>
+        <source>&amp;Fit to Window</source>
+        <translation>&amp;Ajuster à la fenêtre</translation>
+    </message>
+    <message>
+        <source>Show &amp;Trail</source>
+        <translation>Afficher la &amp;trace</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;Fichier</translation>
+    </message>
+    <message>
+        <source>New &amp;World</source>
+        <translation>Nouveau &amp;monde</translation>
+    </message>
+    <message>
+        <source>Save World</source>
+        <translation>Enregistrer le monde</translation>
+    </message>
+    <message>
+        <source>Save World As…</source>
+        <translation>Enregistrer le monde sous…</translation>
+    </message>
+    <message>
+        <source>Open &amp;Recent</source>
+        <translation>Fichiers &amp;récents</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>É&amp;dition</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>&amp;Annuler</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>&amp;Rétablir</translation>
+    </message>
+    <message>
+        <source>Automatic &amp;Layout of the Diagram</source>
+        <translation>&amp;Disposition automatique du diagramme</translation>
+    </message>
+    <message>
+        <source>&amp;Simulation</source>
+        <translation>&amp;Simulation</translation>
+    </message>
+    <message>
+        <source>&amp;World</source>
+        <translation>&amp;Monde</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>&amp;Affichage</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>&amp;Aide</translation>
+    </message>
+    <message>
+        <source>&amp;About ARBIB Workbench</source>
+        <translation>À &amp;propos d’ARBIB Workbench</translation>
+    </message>
+    <message>
+        <source>&amp;Language</source>
+        <translation>&amp;Langue</translation>
+    </message>
+    <message>
+        <source>System Default</source>
+        <translation>Langue du système</translation>
+    </message>
+    <message>
+        <source>Language</source>
+        <translation>Langue</translation>
+    </message>
+    <message>
+        <source>The language changes when the workbench is restarted.</source>
+        <translation>La langue changera au prochain démarrage.</translation>
+    </message>
+    <message>
+        <source>Simulation</source>
+        <translation>Simulation</translation>
+    </message>
+    <message>
+        <source> Speed </source>
+        <translation> Vitesse </translation>
+    </message>
+    <message>
+        <source>Simulated time per wall-clock second</source>
+        <translation>Temps simulé par seconde réelle</translation>
+    </message>
+    <message>
+        <source>Real time ×1</source>
+        <translation>Temps réel ×1</translation>
+    </message>
+    <message>
+        <source>×2</source>
+        <translation>×2</translation>
+    </message>
+    <message>
+        <source>×5</source>
+        <translation>×5</translation>
+    </message>
+    <message>
+        <source>×10</source>
+        <translation>×10</translation>
+    </message>
+    <message>
+        <source>×50</source>
+        <translation>×50</translation>
+    </message>
+    <message>
+        <source>As fast as possible</source>
+        <translation>Aussi vite que possible</translation>
+    </message>
+    <message>
+        <source> World </source>
+        <translation> Monde </translation>
+    </message>
+    <message>
+        <source>Built-in worlds, and the world files opened so far</source>
+        <translation>Mondes intégrés et fichiers de monde ouverts jusqu’ici</translation>
+    </message>
+    <message>
+        <source>World Editor</source>
+        <translation>Éditeur de monde</translation>
+    </message>
+    <message>
+        <source>Evolution</source>
+        <translation>Évolution</translation>
+    </message>
+    <message>
+        <source>Robot</source>
+        <translation>Robot</translation>
+    </message>
+    <message>
+        <source>Network</source>
+        <translation>Réseau</translation>
+    </message>
+    <message>
+        <source>Plots</source>
+        <translation>Courbes</translation>
+    </message>
+    <message>
+        <source>Running: the edited network</source>
+        <translation>En marche : le réseau édité</translation>
+    </message>
+    <message>
+        <source>Running: %1</source>
+        <translation>En marche : %1</translation>
+    </message>
+    <message>
+        <source>Network loaded from %1</source>
+        <translation>Réseau chargé depuis %1</translation>
+    </message>
+    <message>
+        <source>Cannot open the network</source>
+        <translation>Impossible d’ouvrir le réseau</translation>
+    </message>
+    <message>
+        <source>Cannot open the world</source>
+        <translation>Impossible d’ouvrir le monde</translation>
+    </message>
+    <message>
+        <source>untitled</source>
+        <translation>sans titre</translation>
+    </message>
+    <message>
+        <source>Cannot save the world</source>
+        <translation>Impossible d’enregistrer le monde</translation>
+    </message>
+    <message>
+        <source>ARBIB worlds (*.json)</source>
+        <translation>Mondes ARBIB (*.json)</translation>
+    </message>
+    <message>
+        <source>Sensors: Distance</source>
+        <translation>Capteurs : distance</translation>
+    </message>
+    <message>
+        <source>Sensors: Light</source>
+        <translation>Capteurs : lumière</translation>
+    </message>
+    <message>
+        <source>Sensors: None</source>
+        <translation>Capteurs : aucun</translation>
+    </message>
+    <message>
+        <source>What the labels around the robot show: IR distance, ambient light or nothing (D)</source>
+        <translation>Ce que montrent les étiquettes autour du robot : distance IR, lumière ambiante ou rien (D)</translation>
+    </message>
+    <message>
+        <source>Open Network</source>
+        <translation>Ouvrir un réseau</translation>
+    </message>
+    <message>
+        <source>ARBIB networks (*.json);;All files (*)</source>
+        <translation>Réseaux ARBIB (*.json);;Tous les fichiers (*)</translation>
+    </message>
+    <message>
+        <source>Open World</source>
+        <translation>Ouvrir un monde</translation>
+    </message>
+    <message>
+        <source>Worlds (*.json *.world);;ARBIB worlds (*.json);;Khepera Simulator worlds (*.world);;All files (*)</source>
+        <translation>Mondes (*.json *.world);;Mondes ARBIB (*.json);;Mondes du Khepera Simulator (*.world);;Tous les fichiers (*)</translation>
+    </message>
+    <message>
+        <source>Step %1</source>
+        <translation>Pas %1</translation>
+    </message>
+    <message>
+        <source>t = %1 s</source>
+        <translation>t = %1 s</translation>
+    </message>
+    <message>
+        <source>Collisions: %1 steps (touching)</source>
+        <translation>Collisions : %1 pas (contact)</translation>
+    </message>
+    <message>
+        <source>Collisions: %1 steps</source>
+        <translation>Collisions : %1 pas</translation>
+    </message>
+    <message>
+        <source>&amp;Pause</source>
+        <translation>&amp;Pause</translation>
+    </message>
+    <message>
+        <source>Running</source>
+        <translation>En marche</translation>
+    </message>
+    <message>
+        <source>Paused</source>
+        <translation>En pause</translation>
+    </message>
+    <message>
+        <source>ARBIB Workbench</source>
+        <translation>ARBIB Workbench</translation>
+    </message>
+    <message>
+        <source> — world %1</source>
+        <translation> — monde %1</translation>
+    </message>
+    <message>
+        <source> — network %1</source>
+        <translation> — réseau %1</translation>
+    </message>
+    <message>
+        <source>Network: %1</source>
+        <translation>Réseau : %1</translation>
+    </message>
+    <message>
+        <source>World: %1</source>
+        <translation>Monde : %1</translation>
+    </message>
+    <message>
+        <source>Unsaved network</source>
+        <translation>Réseau non enregistré</translation>
+    </message>
+    <message>
+        <source>The network has unsaved changes. Save them before quitting?</source>
+        <translation>Le réseau a des modifications non enregistrées. Les enregistrer avant de quitter ?</translation>
+    </message>
+    <message>
+        <source>About ARBIB Workbench</source>
+        <translation>À propos d’ARBIB Workbench</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;&lt;b&gt;ARBIB Workbench&lt;/b&gt; %1&lt;/p&gt;&lt;p&gt;Evolves, runs and shows spiking nervous systems for a simulated Khepera robot, after French &amp;amp; Damper, GECCO 2001, in the spirit of Michel's Khepera Simulator.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;&lt;b&gt;ARBIB Workbench&lt;/b&gt; %1&lt;/p&gt;&lt;p&gt;Fait évoluer, exécute et montre des systèmes nerveux de neurones impulsionnels pour un robot Khepera simulé, d’après French &amp;amp; Damper, GECCO 2001, dans l’esprit du Khepera Simulator de Michel.&lt;/p&gt;</translation>
+    </message>
+</context>
+<context>
+    <name>arbib::NetworkCommands</name>
+    <message>
+        <source>Add %1 neuron</source>
+        <translation>Ajouter un neurone %1</translation>
+    </message>
+    <message>
+        <source>Connect %1 to %2</source>
+        <translation>Relier %1 à %2</translation>
+    </message>
+    <message>
+        <source>Delete synapse %1</source>
+        <translation>Supprimer la synapse %1</translation>
+    </message>
+    <message>
+        <source>Delete neuron %1</source>
+        <translation>Supprimer le neurone %1</translation>
+    </message>
+    <message>
+        <source>Delete %1 items</source>
+        <translation>Supprimer %1 éléments</translation>
+    </message>
+    <message>
+        <source>Edit neuron %1</source>
+        <translation>Modifier le neurone %1</translation>
+    </message>
+    <message>
+        <source>Edit synapse %1</source>
+        <translation>Modifier la synapse %1</translation>
+    </message>
+    <message>
+        <source>Move neuron %1</source>
+        <translation>Déplacer le neurone %1</translation>
+    </message>
+    <message>
+        <source>Move neurons</source>
+        <translation>Déplacer les neurones</translation>
+    </message>
+</context>
+<context>
+    <name>arbib::NetworkEditor</name>
+    <message>
+        <source>Network</source>
+        <translation>Réseau</translation>
+    </message>
+    <message>
+        <source>Add Neuron</source>
+        <translation>Ajouter un neurone</translation>
+    </message>
+    <message>
+        <source>IR sensory neuron, direct</source>
+        <translation>Neurone sensoriel IR, direct</translation>
+    </message>
+    <message>
+        <source>IR sensory neuron, inverse</source>
+        <translation>Neurone sensoriel IR, inverse</translation>
+    </message>
+    <message>
+        <source>Light sensory neuron, direct</source>
+        <translation>Neurone sensoriel de lumière, direct</translation>
+    </message>
+    <message>
+        <source>Light sensory neuron, inverse</source>
+        <translation>Neurone sensoriel de lumière, inverse</translation>
+    </message>
+    <message>
+        <source>Interneuron</source>
+        <translation>Interneurone</translation>
+    </message>
+    <message>
+        <source>Reflex interneuron</source>
+        <translation>Interneurone réflexe</translation>
+    </message>
+    <message>
+        <source>Motor neuron, left forward</source>
+        <translation>Neurone moteur, gauche avant</translation>
+    </message>
+    <message>
+        <source>Motor neuron, left reverse</source>
+        <translation>Neurone moteur, gauche arrière</translation>
+    </message>
+    <message>
+        <source>Motor neuron, right forward</source>
+        <translation>Neurone moteur, droite avant</translation>
+    </message>
+    <message>
+        <source>Motor neuron, right reverse</source>
+        <translation>Neurone moteur, droite arrière</translation>
+    </message>
+    <message>
+        <source>Connect</source>
+        <translation>Relier</translation>
+    </message>
+    <message>
+        <source>Drag from one neuron to another to add a synapse (or hold Shift while dragging)</source>
+        <translation>Glisser d’un neurone à un autre pour ajouter une synapse (ou maintenir Maj en glissant)</translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation>Supprimer</translation>
+    </message>
+    <message>
+        <source>Auto Layout</source>
+        <translation>Disposition auto</translation>
+    </message>
+    <message>
+        <source>Sensors on top, interneurons in the middle, motors below</source>
+        <translation>Capteurs en haut, interneurones au milieu, moteurs en bas</translation>
+    </message>
+    <message>
+        <source>Fit</source>
+        <translation>Ajuster</translation>
+    </message>
+    <message>
+        <source>Export…</source>
+        <translation>Exporter…</translation>
+    </message>
+    <message>
+        <source>Save the diagram as a PNG or SVG picture</source>
+        <translation>Enregistrer le diagramme en image PNG ou SVG</translation>
+    </message>
+    <message>
+        <source>&amp;New Network</source>
+        <translation>&amp;Nouveau réseau</translation>
+    </message>
+    <message>
+        <source>&amp;Save Network</source>
+        <translation>&amp;Enregistrer le réseau</translation>
+    </message>
+    <message>
+        <source>Save Network &amp;As…</source>
+        <translation>Enregistrer le réseau &amp;sous…</translation>
+    </message>
+    <message>
+        <source>Cannot save the network</source>
+        <translation>Impossible d’enregistrer le réseau</translation>
+    </message>
+    <message>
+        <source>Save Network</source>
+        <translation>Enregistrer le réseau</translation>
+    </message>
+    <message>
+        <source>ARBIB networks (*.json)</source>
+        <translation>Réseaux ARBIB (*.json)</translation>
+    </message>
+    <message>
+        <source>Export Diagram</source>
+        <translation>Exporter le diagramme</translation>
+    </message>
+    <message>
+        <source>SVG pictures (*.svg);;PNG pictures (*.png)</source>
+        <translation>Images SVG (*.svg);;Images PNG (*.png)</translation>
+    </message>
+    <message>
+        <source>Cannot export the diagram</source>
+        <translation>Impossible d’exporter le diagramme</translation>
+    </message>
+</context>
+<context>
+    <name>arbib::NeuronItem</name>
+    <message>
+        <source>Neuron %1 (%2)</source>
+        <translation>Neurone %1 (%2)</translation>
+    </message>
+    <message>
+        <source>, %1 sensor %2, %3 mode</source>
+        <translation>, capteur %1 %2, mode %3</translation>
+    </message>
+    <message>
+        <source>direct</source>
+        <translation>direct</translation>
+    </message>
+    <message>
+        <source>inverse</source>
+        <translation>inverse</translation>
+    </message>
+</context>
+<context>
+    <name>arbib::PropertyPanel</name>
+    <message>
+        <source>Select a neuron or a synapse to edit it.
+
+Drag a neuron to move it; Shift+drag from one neuron to another (or use Connect) to add a synapse.</source>
+        <translation>Sélectionnez un neurone ou une synapse pour le modifier.
+
+Glissez un neurone pour le déplacer ; Maj+glisser d’un neurone à un autre (ou « Relier ») ajoute une synapse.</translation>
+    </message>
+    <message>
+        <source>Sensory</source>
+        <translation>Sensoriel</translation>
+    </message>
+    <message>
+        <source>Interneuron</source>
+        <translation>Interneurone</translation>
+    </message>
+    <message>
+        <source>Reflex interneuron</source>
+        <translation>Interneurone réflexe</translation>
+    </message>
+    <message>
+        <source>Motor</source>
+        <translation>Moteur</translation>
+    </message>
+    <message>
+        <source>Kind</source>
+        <translation>Type</translation>
+    </message>
+    <message>
+        <source>IR proximity</source>
+        <translation>Proximité IR</translation>
+    </message>
+    <message>
+        <source>Ambient light</source>
+        <translation>Lumière ambiante</translation>
+    </message>
+    <message>
+        <source>Sensor</source>
+        <translation>Capteur</translation>
+    </message>
+    <message>
+        <source>Position</source>
+        <translation>Position</translation>
+    </message>
+    <message>
+        <source>Direct</source>
+        <translation>Direct</translation>
+    </message>
+    <message>
+        <source>Inverse</source>
+        <translation>Inverse</translation>
+    </message>
+    <message>
+        <source>Direct: fires in proportion to the stimulus; inverse: to its absence</source>
+        <translation>Direct : décharge en proportion du stimulus ; inverse : de son absence</translation>
+    </message>
+    <message>
+        <source>Mode</source>
+        <translation>Mode</translation>
+    </message>
+    <message>
+        <source> mV</source>
+        <translation> mV</translation>
+    </message>
+    <message>
+        <source>Depolarisation at full stimulus (V∞ − E_L)</source>
+        <translation>Dépolarisation à stimulus maximal (V∞ − E_L)</translation>
+    </message>
+    <message>
+        <source>Sensor gain</source>
+        <translation>Gain du capteur</translation>
+    </message>
+    <message>
+        <source>Left forward</source>
+        <translation>Gauche avant</translation>
+    </message>
+    <message>
+        <source>Left reverse</source>
+        <translation>Gauche arrière</translation>
+    </message>
+    <message>
+        <source>Right forward</source>
+        <translation>Droite avant</translation>
+    </message>
+    <message>
+        <source>Right reverse</source>
+        <translation>Droite arrière</translation>
+    </message>
+    <message>
+        <source> ms</source>
+        <translation> ms</translation>
+    </message>
+    <message>
+        <source>Resting E_L</source>
+        <translation>Repos E_L</translation>
+    </message>
+    <message>
+        <source>Threshold V_th</source>
+        <translation>Seuil V_th</translation>
+    </message>
+    <message>
+        <source>Reset V_reset</source>
+        <translation>Réinitialisation V_reset</translation>
+    </message>
+    <message>
+        <source>Time constant τ_m</source>
+        <translation>Constante de temps τ_m</translation>
+    </message>
+    <message>
+        <source>Refractory t_ref</source>
+        <translation>Période réfractaire t_ref</translation>
+    </message>
+    <message>
+        <source>Label</source>
+        <translation>Étiquette</translation>
+    </message>
+    <message>
+        <source>Positive: excitatory; negative: inhibitory</source>
+        <translation>Positif : excitatrice ; négatif : inhibitrice</translation>
+    </message>
+    <message>
+        <source> step(s)</source>
+        <translation> pas</translation>
+    </message>
+    <message>
+        <source>Weight</source>
+        <translation>Poids</translation>
+    </message>
+    <message>
+        <source>Delay</source>
+        <translation>Délai</translation>
+    </message>
+    <message>
+        <source>Neuron %1</source>
+        <translation>Neurone %1</translation>
+    </message>
+    <message>
+        <source>Synapse %1: neuron %2 → neuron %3</source>
+        <translation>Synapse %1 : neurone %2 → neurone %3</translation>
+    </message>
+</context>
+<context>
+    <name>arbib::RobotPanel</name>
+    <message>
+        <source>left 90°</source>
+        <translation>gauche 90°</translation>
+    </message>
+    <message>
+        <source>left 45°</source>
+        <translation>gauche 45°</translation>
+    </message>
+    <message>
+        <source>left 10°</source>
+        <translation>gauche 10°</translation>
+    </message>
+    <message>
+        <source>right 10°</source>
+        <translation>droite 10°</translation>
+    </message>
+    <message>
+        <source>right 45°</source>
+        <translation>droite 45°</translation>
+    </message>
+    <message>
+        <source>right 90°</source>
+        <translation>droite 90°</translation>
+    </message>
+    <message>
+        <source>back right</source>
+        <translation>arrière droite</translation>
+    </message>
+    <message>
+        <source>back left</source>
+        <translation>arrière gauche</translation>
+    </message>
+    <message>
+        <source>IR proximity</source>
+        <translation>Proximité IR</translation>
+    </message>
+    <message>
+        <source>Raw IR value, 0 (nothing) to 1023 (touching)</source>
+        <translation>Valeur IR brute, de 0 (rien) à 1023 (contact)</translation>
+    </message>
+    <message>
+        <source>Ambient light</source>
+        <translation>Lumière ambiante</translation>
+    </message>
+    <message>
+        <source>Raw light value, ~50 (bright) to ~500 (dark); the bar shows brightness</source>
+        <translation>Valeur de lumière brute, ~50 (clair) à ~500 (sombre) ; la barre montre la luminosité</translation>
+    </message>
+    <message>
+        <source>Wheel speeds (mm/s)</source>
+        <translation>Vitesses des roues (mm/s)</translation>
+    </message>
+    <message>
+        <source>left</source>
+        <translation>gauche</translation>
+    </message>
+    <message>
+        <source>right</source>
+        <translation>droite</translation>
+    </message>
+    <message>
+        <source>x %1 mm, y %2 mm, heading %3°</source>
+        <translation>x %1 mm, y %2 mm, cap %3°</translation>
+    </message>
+</context>
+<context>
+    <name>arbib::SynapseItem</name>
+    <message>
+        <source>Synapse %1: %2 → %3, %4 mV, delay %5 step(s)</source>
+        <translation>Synapse %1 : %2 → %3, %4 mV, délai %5 pas</translation>
+    </message>
+</context>
+<context>
+    <name>arbib::WorldCommands</name>
+    <message>
+        <source>Add %1</source>
+        <translation>Ajouter %1</translation>
+    </message>
+    <message>
+        <source>Delete object %1</source>
+        <translation>Supprimer l’objet %1</translation>
+    </message>
+    <message>
+        <source>Change %1</source>
+        <translation>Modifier %1</translation>
+    </message>
+    <message>
+        <source>Move the robot</source>
+        <translation>Déplacer le robot</translation>
+    </message>
+</context>
+<context>
+    <name>arbib::WorldEditor</name>
+    <message>
+        <source>&amp;Edit World</source>
+        <translation>&amp;Modifier le monde</translation>
+    </message>
+    <message>
+        <source>Edit the world with the mouse: add, move, rotate and delete objects, drag the robot (right button pans)</source>
+        <translation>Modifier le monde à la souris : ajouter, déplacer, tourner et supprimer des objets, déplacer le robot (le bouton droit fait défiler)</translation>
+    </message>
+    <message>
+        <source>Select</source>
+        <translation>Sélectionner</translation>
+    </message>
+    <message>
+        <source>Wall</source>
+        <translation>Mur</translation>
+    </message>
+    <message>
+        <source>Brick</source>
+        <translation>Brique</translation>
+    </message>
+    <message>
+        <source>Lamp</source>
+        <translation>Lampe</translation>
+    </message>
+    <message>
+        <source>Cork</source>
+        <translation>Bouchon</translation>
+    </message>
+    <message>
+        <source>Turn Left 15°</source>
+        <translation>Tourner à gauche de 15°</translation>
+    </message>
+    <message>
+        <source>Turn Right 15°</source>
+        <translation>Tourner à droite de 15°</translation>
+    </message>
+    <message>
+        <source>Delete Object</source>
+        <translation>Supprimer l’objet</translation>
+    </message>
+    <message>
+        <source>Lamp On/Off</source>
+        <translation>Lampe allumée/éteinte</translation>
+    </message>
+</context>
+<context>
+    <name>main</name>
+    <message>
+        <source>The example network %1 is missing from this build.</source>
+        <translation>Le réseau d’exemple %1 manque dans cette version.</translation>
+    </message>
+    <message>
+        <source>Watch a spiking nervous system drive a simulated Khepera robot.</source>
+        <translation>Regarder un système nerveux impulsionnel piloter un robot Khepera simulé.</translation>
+    </message>
+    <message>
+        <source>Network file to run instead of the Figure 2 example.</source>
+        <translation>Fichier de réseau à exécuter au lieu de l’exemple de la figure 2.</translation>
+    </message>
+    <message>
+        <source>FILE</source>
+        <translation>FICHIER</translation>
+    </message>
+    <message>
+        <source>Built-in world name or world file (.json or .world).</source>
+        <translation>Nom d’un monde intégré ou fichier de monde (.json ou .world).</translation>
+    </message>
+    <message>
+        <source>NAME|FILE</source>
+        <translation>NOM|FICHIER</translation>
+    </message>
+    <message>
+        <source>Open paused instead of running.</source>
+        <translation>Ouvrir en pause au lieu de démarrer.</translation>
+    </message>
+    <message>
+        <source>User interface language (en, fr, de).</source>
+        <translation>Langue de l’interface (en, fr, de).</translation>
+    </message>
+    <message>
+        <source>CODE</source>
+        <translation>CODE</translation>
+    </message>
+    <message>
+        <source>Start an evolution job with this configuration file.</source>
+        <translation>Lancer une tâche d’évolution avec ce fichier de configuration.</translation>
+    </message>
+    <message>
+        <source>CONFIG</source>
+        <translation>CONFIG</translation>
+    </message>
+    <message>
+        <source>Output directory of the --evolve job (replaced).</source>
+        <translation>Répertoire de sortie de la tâche --evolve (remplacé).</translation>
+    </message>
+    <message>
+        <source>DIR</source>
+        <translation>RÉP</translation>
+    </message>
+    <message>
+        <source>Evaluation threads of the --evolve job (0 = all).</source>
+        <translation>Fils d’évaluation de la tâche --evolve (0 = tous).</translation>
+    </message>
+    <message>
+        <source>N</source>
+        <translation>N</translation>
+    </message>
+    <message>
+        <source>With --evolve: print generations per second and the event loop's worst delay, then quit.</source>
+        <translation>Avec --evolve : afficher les générations par seconde et le pire retard de la boucle d’événements, puis quitter.</translation>
+    </message>
+    <message>
+        <source>No example network</source>
+        <translation>Pas de réseau d’exemple</translation>
+    </message>
+</context>
+</TS>

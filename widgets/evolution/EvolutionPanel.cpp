@@ -1,0 +1,427 @@
+#include "evolution/EvolutionPanel.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDateTime>
+#include <QDir>
+#include <QFileDialog>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QMessageBox>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QSplitter>
+#include <QStandardPaths>
+#include <QTabWidget>
+#include <QTableWidget>
+#include <QThread>
+#include <QVBoxLayout>
+#include <qcustomplot.h>
+
+#include "network/NetworkJson.h"
+#include "util/InputError.h"
+#include "world/BuiltinWorlds.h"
+
+namespace arbib {
+
+namespace {
+QString coefficientMeaning(int k) {
+    if (k < 8)
+        return QCoreApplication::translate("arbib::EvolutionPanel", "IR sensor %1 sum").arg(k);
+    if (k < 16)
+        return QCoreApplication::translate("arbib::EvolutionPanel", "light sensor %1 sum").arg(k - 8);
+    static const char* const motors[4] = {
+        QT_TRANSLATE_NOOP("arbib::EvolutionPanel", "left forward spikes"),
+        QT_TRANSLATE_NOOP("arbib::EvolutionPanel", "left reverse spikes"),
+        QT_TRANSLATE_NOOP("arbib::EvolutionPanel", "right forward spikes"),
+        QT_TRANSLATE_NOOP("arbib::EvolutionPanel", "right reverse spikes")};
+    return QCoreApplication::translate("arbib::EvolutionPanel", motors[k - 16]);
+}
+
+QSpinBox* intBox(int lo, int hi, int value) {
+    auto* b = new QSpinBox;
+    b->setRange(lo, hi);
+    b->setValue(value);
+    return b;
+}
+}  // namespace
+
+EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
+    base_.runs = 1;
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(4, 4, 4, 4);
+    auto* tabs = new QTabWidget;
+    auto* formScroll = new QScrollArea;
+    formScroll->setWidgetResizable(true);
+    formScroll->setFrameShape(QFrame::NoFrame);
+    formScroll->setWidget(buildForm());
+    tabs->addTab(formScroll, tr("Setup"));
+    tabs->addTab(buildCharts(), tr("Progress"));
+    tabs->setCurrentIndex(1);
+    layout->addWidget(tabs, 1);
+
+    auto* buttons = new QHBoxLayout;
+    start_ = new QPushButton(tr("Start"));
+    start_->setObjectName(QStringLiteral("evolutionStart"));
+    pause_ = new QPushButton(tr("Pause"));
+    pause_->setObjectName(QStringLiteral("evolutionPause"));
+    stop_ = new QPushButton(tr("Stop"));
+    resumeJob_ = new QPushButton(tr("Resume a Job…"));
+    resumeJob_->setToolTip(tr("Continue an interrupted job from its checkpoints"));
+    for (QPushButton* b : {start_, pause_, stop_, resumeJob_}) buttons->addWidget(b);
+    layout->addLayout(buttons);
+    auto* statusRow = new QHBoxLayout;
+    progress_ = new QProgressBar;
+    progress_->setTextVisible(true);
+    statusRow->addWidget(progress_, 1);
+    watch_ = new QCheckBox(tr("Watch the best"));
+    watch_->setChecked(true);
+    watch_->setToolTip(tr("Each generation's best network drives the robot in the arena"));
+    statusRow->addWidget(watch_);
+    layout->addLayout(statusRow);
+    status_ = new QLabel(tr("Idle"));
+    status_->setObjectName(QStringLiteral("evolutionStatus"));
+    status_->setWordWrap(true);
+    layout->addWidget(status_);
+
+    connect(start_, &QPushButton::clicked, this, &EvolutionPanel::startClicked);
+    connect(pause_, &QPushButton::clicked, this, &EvolutionPanel::pauseClicked);
+    connect(stop_, &QPushButton::clicked, this, &EvolutionPanel::stopClicked);
+    connect(resumeJob_, &QPushButton::clicked, this, &EvolutionPanel::resumeJobClicked);
+    connect(&controller_, &EvolutionController::stateChanged, this, &EvolutionPanel::stateChanged);
+    connect(&controller_, &EvolutionController::generationDone, this,
+            &EvolutionPanel::generationDone);
+    connect(&controller_, &EvolutionController::jobEnded, this, &EvolutionPanel::jobEnded);
+    stateChanged(EvolutionController::State::Idle);
+}
+
+QWidget* EvolutionPanel::buildForm() {
+    auto* page = new QWidget;
+    auto* v = new QVBoxLayout(page);
+    auto* form = new QFormLayout;
+    population_ = intBox(2, 100000, base_.populationSize);
+    population_->setObjectName(QStringLiteral("populationBox"));
+    generations_ = intBox(1, 1000000, base_.generations);
+    generations_->setObjectName(QStringLiteral("generationsBox"));
+    runs_ = intBox(1, 1000, base_.runs);
+    seed_ = intBox(0, 2147483647, static_cast<int>(base_.seed));
+    steps_ = intBox(1, 1000000, base_.evaluation.steps);
+    steps_->setToolTip(tr("Control steps of 30 ms per trial"));
+    world_ = new QComboBox;
+    world_->setEditable(true);
+    world_->addItems(builtinWorldNames());
+    world_->setToolTip(tr("A built-in world, or the path of a world file"));
+    threads_ = intBox(0, 256, 0);
+    threads_->setSpecialValueText(tr("all cores (%1)").arg(QThread::idealThreadCount()));
+    form->addRow(tr("Population"), population_);
+    form->addRow(tr("Generations"), generations_);
+    form->addRow(tr("Runs"), runs_);
+    form->addRow(tr("Seed"), seed_);
+    form->addRow(tr("Steps per trial"), steps_);
+    form->addRow(tr("World"), world_);
+    form->addRow(tr("Threads"), threads_);
+    auto* dirRow = new QHBoxLayout;
+    outDir_ = new QLineEdit(defaultOutputDirectory());
+    outDir_->setObjectName(QStringLiteral("outDirEdit"));
+    auto* browse = new QPushButton(tr("…"));
+    browse->setMaximumWidth(32);
+    connect(browse, &QPushButton::clicked, this, [this] {
+        const QString dir = QFileDialog::getExistingDirectory(this, tr("Output Directory"),
+                                                              outDir_->text());
+        if (!dir.isEmpty())
+            outDir_->setText(dir);
+    });
+    dirRow->addWidget(outDir_);
+    dirRow->addWidget(browse);
+    form->addRow(tr("Output"), dirRow);
+    v->addLayout(form);
+
+    auto* kBox = new QGroupBox(tr("Fitness coefficients k0..k19"));
+    auto* kl = new QVBoxLayout(kBox);
+    coefficients_ = new QTableWidget(20, 2);
+    coefficients_->setMinimumHeight(200);
+    coefficients_->setHorizontalHeaderLabels({tr("value"), tr("weighs")});
+    coefficients_->horizontalHeader()->setStretchLastSection(true);
+    coefficients_->verticalHeader()->setDefaultSectionSize(20);
+    for (int k = 0; k < 20; ++k) {
+        coefficients_->setVerticalHeaderItem(k, new QTableWidgetItem(QStringLiteral("k%1").arg(k)));
+        auto* meaning = new QTableWidgetItem(coefficientMeaning(k));
+        meaning->setFlags(Qt::ItemIsEnabled);
+        coefficients_->setItem(k, 1, meaning);
+    }
+    kl->addWidget(coefficients_);
+    auto* defaults = new QPushButton(tr("Obstacle-avoidance defaults"));
+    connect(defaults, &QPushButton::clicked, this, [this] {
+        EvolutionConfig c = formConfig();
+        c.evaluation.k = obstacleAvoidanceCoefficients();
+        setFormConfig(c);
+    });
+    kl->addWidget(defaults);
+    v->addWidget(kBox, 1);
+    setFormConfig(base_);
+    return page;
+}
+
+QWidget* EvolutionPanel::buildCharts() {
+    auto* page = new QWidget;
+    auto* v = new QVBoxLayout(page);
+    v->setContentsMargins(0, 0, 0, 0);
+    auto* split = new QSplitter(Qt::Vertical);
+    fitness_ = new QCustomPlot;
+    fitness_->setObjectName(QStringLiteral("fitnessPlot"));
+    fitness_->setMinimumHeight(140);
+    fitness_->xAxis->setLabel(tr("generation"));
+    fitness_->yAxis->setLabel(tr("fitness a_j"));
+    fitness_->legend->setVisible(true);
+    fitness_->legend->setFont(QFont(font().family(), 7));
+    fitness_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
+    const QColor colours[3] = {QColor(200, 40, 40), QColor(31, 119, 180), QColor(120, 120, 120)};
+    const QString names[3] = {tr("best"), tr("mean"), tr("min")};
+    for (int i = 0; i < 3; ++i) {
+        QCPGraph* g = fitness_->addGraph();
+        g->setPen(QPen(colours[i], i == 0 ? 2.0 : 1.3));
+        g->setName(names[i]);
+    }
+    size_ = new QCustomPlot;
+    size_->setMinimumHeight(110);
+    size_->xAxis->setLabel(tr("generation"));
+    size_->yAxis->setLabel(tr("mean size"));
+    size_->legend->setVisible(true);
+    size_->legend->setFont(QFont(font().family(), 7));
+    size_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
+    QCPGraph* neurons = size_->addGraph();
+    neurons->setPen(QPen(QColor(44, 160, 44), 1.5));
+    neurons->setName(tr("neurons"));
+    QCPGraph* synapses = size_->addGraph();
+    synapses->setPen(QPen(QColor(148, 103, 189), 1.5));
+    synapses->setName(tr("synapses"));
+    split->addWidget(fitness_);
+    split->addWidget(size_);
+
+    auto* listBox = new QWidget;
+    auto* lv = new QVBoxLayout(listBox);
+    lv->setContentsMargins(0, 0, 0, 0);
+    generationsList_ = new QListWidget;
+    generationsList_->setObjectName(QStringLiteral("generationsList"));
+    lv->addWidget(generationsList_);
+    load_ = new QPushButton(tr("Load Best into Editor"));
+    load_->setEnabled(false);
+    lv->addWidget(load_);
+    split->addWidget(listBox);
+    split->setStretchFactor(0, 3);
+    split->setStretchFactor(1, 2);
+    split->setStretchFactor(2, 2);
+    v->addWidget(split);
+    connect(load_, &QPushButton::clicked, this, &EvolutionPanel::loadSelected);
+    connect(generationsList_, &QListWidget::itemDoubleClicked, this, &EvolutionPanel::loadSelected);
+    connect(generationsList_, &QListWidget::currentRowChanged, this,
+            [this](int row) { load_->setEnabled(row >= 0); });
+    return page;
+}
+
+QString EvolutionPanel::defaultOutputDirectory() {
+    const QString base = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
+    return QDir(base).filePath(
+        QStringLiteral("evolution/%1")
+            .arg(QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss"))));
+}
+
+EvolutionConfig EvolutionPanel::formConfig() const {
+    EvolutionConfig c = base_;
+    c.populationSize = population_->value();
+    c.generations = generations_->value();
+    c.runs = runs_->value();
+    c.seed = static_cast<std::uint64_t>(seed_->value());
+    c.evaluation.steps = steps_->value();
+    c.world = world_->currentText().trimmed();
+    for (int k = 0; k < 20; ++k) {
+        const QTableWidgetItem* item = coefficients_->item(k, 0);
+        bool ok = false;
+        const double value = item ? QLocale().toDouble(item->text(), &ok) : 0.0;
+        c.evaluation.k[static_cast<std::size_t>(k)] = ok ? value : base_.evaluation.k[static_cast<std::size_t>(k)];
+    }
+    return c;
+}
+
+void EvolutionPanel::setFormConfig(const EvolutionConfig& c) {
+    base_ = c;
+    population_->setValue(c.populationSize);
+    generations_->setValue(c.generations);
+    runs_->setValue(c.runs);
+    seed_->setValue(static_cast<int>(c.seed));
+    steps_->setValue(c.evaluation.steps);
+    world_->setCurrentText(c.world);
+    for (int k = 0; k < 20; ++k)
+        coefficients_->setItem(
+            k, 0, new QTableWidgetItem(QLocale().toString(c.evaluation.k[static_cast<std::size_t>(k)], 'g', 6)));
+}
+
+QString EvolutionPanel::outputDirectory() const {
+    return outDir_->text().trimmed();
+}
+
+void EvolutionPanel::setOutputDirectory(const QString& dir) {
+    outDir_->setText(dir);
+}
+
+int EvolutionPanel::threads() const {
+    return threads_->value();
+}
+
+void EvolutionPanel::startClicked() {
+    const EvolutionConfig config = formConfig();
+    World world;
+    try {
+        checkEvolutionConfig(config, tr("evolution settings"));
+        world = loadWorld(config.world);
+    } catch (const InputError& e) {
+        QMessageBox::critical(this, tr("Cannot start the evolution"), e.message());
+        return;
+    }
+    const QString dir = outputDirectory();
+    bool force = false;
+    if (QDir(dir).exists() && !QDir(dir).isEmpty()) {
+        const auto answer = QMessageBox::question(
+            this, tr("Replace the job?"),
+            tr("%1 already holds files. Replace them with a new job?").arg(dir));
+        if (answer != QMessageBox::Yes)
+            return;
+        force = true;
+    }
+    resetCharts();
+    controller_.start(config, world, dir, threads(), force);
+}
+
+void EvolutionPanel::pauseClicked() {
+    if (controller_.state() == EvolutionController::State::Paused)
+        controller_.resume();
+    else
+        controller_.pause();
+}
+
+void EvolutionPanel::stopClicked() {
+    controller_.stop();
+}
+
+void EvolutionPanel::resumeJobClicked() {
+    const QString dir = QFileDialog::getExistingDirectory(this, tr("Resume an Evolution Job"),
+                                                          outputDirectory());
+    if (dir.isEmpty())
+        return;
+    QString error;
+    resetCharts();
+    if (!controller_.resumeJob(dir, threads(), &error)) {
+        QMessageBox::critical(this, tr("Cannot resume the job"), error);
+        return;
+    }
+    setFormConfig(controller_.config());
+    setOutputDirectory(dir);
+}
+
+void EvolutionPanel::stateChanged(EvolutionController::State s) {
+    using S = EvolutionController::State;
+    const bool idle = s == S::Idle;
+    start_->setEnabled(idle);
+    resumeJob_->setEnabled(idle);
+    pause_->setEnabled(s == S::Running || s == S::Paused);
+    pause_->setText(s == S::Paused ? tr("Resume") : tr("Pause"));
+    stop_->setEnabled(s == S::Running || s == S::Paused || s == S::Pausing);
+    for (QWidget* w : std::initializer_list<QWidget*>{population_, generations_, runs_, seed_,
+                                                      steps_, world_, coefficients_, outDir_})
+        w->setEnabled(idle);
+    switch (s) {
+        case S::Idle:
+            break;
+        case S::Running:
+            status_->setText(tr("Running in %1").arg(controller_.outDir()));
+            break;
+        case S::Pausing:
+            status_->setText(tr("Pausing after the evaluation in progress…"));
+            break;
+        case S::Paused:
+            status_->setText(tr("Paused; the job continues from its last checkpoint on Resume."));
+            break;
+        case S::Stopping:
+            status_->setText(tr("Stopping…"));
+            break;
+    }
+}
+
+void EvolutionPanel::generationDone(const GenerationReport& r) {
+    reports_.push_back(r);
+    const GenerationStats& s = r.progress.stats;
+    const int total = r.progress.runs * r.progress.generations;
+    progress_->setRange(0, total);
+    progress_->setValue(r.progress.run * r.progress.generations + s.generation + 1);
+    progress_->setFormat(tr("run %1/%2, generation %3/%4")
+                             .arg(r.progress.run + 1)
+                             .arg(r.progress.runs)
+                             .arg(s.generation + 1)
+                             .arg(r.progress.generations));
+    status_->setText(tr("Generation %1: best %2, mean %3, %4 s")
+                         .arg(s.generation)
+                         .arg(s.best, 0, 'g', 5)
+                         .arg(s.mean, 0, 'g', 5)
+                         .arg(s.wallTimeS, 0, 'f', 2));
+    const double x = static_cast<double>(reports_.size() - 1);
+    fitness_->graph(0)->addData(x, s.best);
+    fitness_->graph(1)->addData(x, s.mean);
+    fitness_->graph(2)->addData(x, s.min);
+    size_->graph(0)->addData(x, s.meanNeurons);
+    size_->graph(1)->addData(x, s.meanSynapses);
+    replotCharts();
+    generationsList_->addItem(tr("run %1, generation %2: best %3")
+                                  .arg(r.progress.run)
+                                  .arg(s.generation)
+                                  .arg(s.best, 0, 'g', 5));
+    if (watch_->isChecked() && !r.best.neurons().empty())
+        emit watchBest(r.best, tr("best of generation %1").arg(s.generation));
+}
+
+void EvolutionPanel::replotCharts() {
+    for (QCustomPlot* p : {fitness_, size_}) {
+        p->rescaleAxes();
+        p->yAxis->scaleRange(1.1, p->yAxis->range().center());
+        p->replot(QCustomPlot::rpQueuedReplot);
+    }
+}
+
+void EvolutionPanel::resetCharts() {
+    reports_.clear();
+    for (QCustomPlot* p : {fitness_, size_})
+        for (int i = 0; i < p->graphCount(); ++i) p->graph(i)->data()->clear();
+    generationsList_->clear();
+    progress_->setValue(0);
+    replotCharts();
+}
+
+void EvolutionPanel::jobEnded(bool finished, const QString& error) {
+    if (!error.isEmpty()) {
+        status_->setText(tr("Failed: %1").arg(error));
+        QMessageBox::critical(this, tr("Evolution failed"), error);
+        return;
+    }
+    status_->setText(finished ? tr("Finished; the files are in %1").arg(controller_.outDir())
+                              : tr("Stopped; \"Resume a Job…\" continues it from %1")
+                                    .arg(controller_.outDir()));
+}
+
+void EvolutionPanel::loadSelected() {
+    const int row = generationsList_->currentRow();
+    if (row < 0 || row >= static_cast<int>(reports_.size()))
+        return;
+    const GenerationReport& r = reports_[static_cast<std::size_t>(row)];
+    try {
+        emit loadIntoEditor(readNetworkFile(r.bestPath), r.bestPath);
+    } catch (const InputError& e) {
+        QMessageBox::critical(this, tr("Cannot open the network"), e.message());
+    }
+}
+
+}  // namespace arbib

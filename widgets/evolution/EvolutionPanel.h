@@ -1,0 +1,95 @@
+#pragma once
+#include <QWidget>
+#include <vector>
+
+#include "evolution/EvolutionController.h"
+
+class QCheckBox;
+class QComboBox;
+class QCustomPlot;
+class QDoubleSpinBox;
+class QLabel;
+class QLineEdit;
+class QListWidget;
+class QProgressBar;
+class QPushButton;
+class QSpinBox;
+class QTableWidget;
+
+namespace arbib {
+
+/// The "Evolution" dock: the run's configuration (population, generations, runs, seed, world,
+/// threads, the fitness coefficients k0..k19, the output directory), Start / Pause / Resume /
+/// Stop and "Resume a job…" from a directory's checkpoints, the live charts per generation
+/// (best, mean and min fitness; mean network size) and the list of generations, whose best
+/// network can be loaded into the editor. With "Watch the best" on, each generation's best
+/// drives the robot in the arena while evolution continues.
+class EvolutionPanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit EvolutionPanel(QWidget* parent = nullptr);
+
+    EvolutionController& controller() { return controller_; }
+    /// The configuration as the form shows it.
+    EvolutionConfig formConfig() const;
+    void setFormConfig(const EvolutionConfig& config);
+    QString outputDirectory() const;
+    void setOutputDirectory(const QString& dir);
+    int threads() const;
+    /// Generations shown in the charts so far.
+    int chartedGenerations() const { return static_cast<int>(reports_.size()); }
+    QCustomPlot* fitnessPlot() const { return fitness_; }
+
+    /// A fresh default output directory under the application data location.
+    static QString defaultOutputDirectory();
+
+public slots:
+    /// Starts with the form's settings; asks before replacing a job in the directory.
+    void startClicked();
+    void pauseClicked();
+    void stopClicked();
+    void resumeJobClicked();
+
+signals:
+    /// A generation's best network, to run in the arena (with "Watch the best" on).
+    void watchBest(const arbib::Network& best, const QString& label);
+    /// The user asked to edit a generation's best network (file path for the title).
+    void loadIntoEditor(const arbib::Network& net, const QString& path);
+
+private:
+    QWidget* buildForm();
+    QWidget* buildCharts();
+    void stateChanged(EvolutionController::State state);
+    void generationDone(const GenerationReport& report);
+    void jobEnded(bool finished, const QString& error);
+    void loadSelected();
+    void resetCharts();
+    void replotCharts();
+
+    EvolutionController controller_;
+    std::vector<GenerationReport> reports_;
+
+    QSpinBox* population_ = nullptr;
+    QSpinBox* generations_ = nullptr;
+    QSpinBox* runs_ = nullptr;
+    QSpinBox* seed_ = nullptr;
+    QComboBox* world_ = nullptr;
+    QSpinBox* threads_ = nullptr;
+    QSpinBox* steps_ = nullptr;
+    QTableWidget* coefficients_ = nullptr;
+    QLineEdit* outDir_ = nullptr;
+    QPushButton* start_ = nullptr;
+    QPushButton* pause_ = nullptr;
+    QPushButton* stop_ = nullptr;
+    QPushButton* resumeJob_ = nullptr;
+    QCheckBox* watch_ = nullptr;
+    QProgressBar* progress_ = nullptr;
+    QLabel* status_ = nullptr;
+    QCustomPlot* fitness_ = nullptr;
+    QCustomPlot* size_ = nullptr;
+    QListWidget* generationsList_ = nullptr;
+    QPushButton* load_ = nullptr;
+    EvolutionConfig base_;  ///< the fields the form does not show come from here
+};
+
+}  // namespace arbib

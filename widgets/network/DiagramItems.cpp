@@ -1,0 +1,283 @@
+#include "network/DiagramItems.h"
+
+#include <QCoreApplication>
+#include <QPainter>
+#include <QPainterPathStroker>
+#include <QStyleOptionGraphicsItem>
+#include <algorithm>
+#include <cmath>
+
+namespace arbib {
+
+namespace {
+constexpr double kArrowSize = 9.0;
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kSideOffset = 5.0;  // opposite synapses of one pair are drawn apart
+
+QColor fillFor(NeuronKind kind, SensorType sensor) {
+    switch (kind) {
+        case NeuronKind::Sensory:
+            return sensor == SensorType::Ir ? QColor(235, 120, 110) : QColor(250, 215, 70);
+        case NeuronKind::Inter:
+            return QColor(120, 160, 225);
+        case NeuronKind::Reflex:
+            return QColor(245, 160, 70);
+        case NeuronKind::Motor:
+            return QColor(110, 195, 120);
+    }
+    return Qt::gray;
+}
+
+QString motorCaption(MotorRole r) {
+    switch (r) {
+        case MotorRole::LeftForward:
+            return QStringLiteral("LF");
+        case MotorRole::LeftReverse:
+            return QStringLiteral("LR");
+        case MotorRole::RightForward:
+            return QStringLiteral("RF");
+        case MotorRole::RightReverse:
+            return QStringLiteral("RR");
+    }
+    return {};
+}
+}  // namespace
+
+QString neuronCaption(const Neuron& n) {
+    switch (n.kind) {
+        case NeuronKind::Sensory:
+            return (n.sensor == SensorType::Ir ? QStringLiteral("IR %1") : QStringLiteral("L %1"))
+                .arg(n.sensorPosition);
+        case NeuronKind::Motor:
+            return motorCaption(n.motor);
+        case NeuronKind::Inter:
+        case NeuronKind::Reflex:
+            break;
+    }
+    return QString::number(n.id);
+}
+
+NeuronItem::NeuronItem(const Neuron& n)
+    : id_(n.id),
+      kind_(n.kind),
+      sensor_(n.sensor),
+      mode_(n.mode),
+      caption_(neuronCaption(n)),
+      label_(n.label) {
+    setFlags(ItemIsMovable | ItemIsSelectable | ItemSendsGeometryChanges);
+    setCacheMode(DeviceCoordinateCache);
+    setZValue(1.0);
+    QString tip = QCoreApplication::translate("arbib::NeuronItem", "Neuron %1 (%2)")
+                      .arg(n.id)
+                      .arg(toString(n.kind));
+    if (n.kind == NeuronKind::Sensory)
+        tip += QCoreApplication::translate("arbib::NeuronItem", ", %1 sensor %2, %3 mode")
+                   .arg(toString(n.sensor))
+                   .arg(n.sensorPosition)
+                   .arg(toString(n.mode));
+    if (!n.label.isEmpty())
+        tip += QStringLiteral("\n") + n.label;
+    setToolTip(tip);
+}
+
+void NeuronItem::setFlash(double level) {
+    level = std::clamp(level, 0.0, 1.0);
+    if (std::abs(level - flash_) < 0.02 && level != 0.0)
+        return;
+    if (level == flash_)
+        return;
+    flash_ = level;
+    update();
+}
+
+QRectF NeuronItem::boundingRect() const {
+    const double r = kRadius + 8.0;
+    return QRectF(-r, -r, 2 * r, 2 * r + 14.0);
+}
+
+QPainterPath NeuronItem::shape() const {
+    QPainterPath p;
+    p.addEllipse(QPointF(0, 0), kRadius, kRadius);
+    return p;
+}
+
+void NeuronItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget*) {
+    painter->setRenderHint(QPainter::Antialiasing);
+    const double r = kRadius;
+    if (flash_ > 0.0) {
+        QColor halo(255, 240, 60);
+        halo.setAlphaF(static_cast<float>(0.85 * flash_));
+        painter->setPen(Qt::NoPen);
+        painter->setBrush(halo);
+        painter->drawEllipse(QPointF(0, 0), r + 7.0, r + 7.0);
+    }
+    QColor fill = fillFor(kind_, sensor_);
+    if (flash_ > 0.0)
+        fill = fill.lighter(100 + static_cast<int>(40 * flash_));
+    QPen pen(fill.darker(170), (option->state & QStyle::State_Selected) ? 3.0 : 1.5);
+    if (option->state & QStyle::State_Selected)
+        pen.setColor(QColor(20, 60, 200));
+    if (kind_ == NeuronKind::Sensory && mode_ == SensorMode::Inverse)
+        pen.setStyle(Qt::DashLine);
+    painter->setPen(pen);
+    painter->setBrush(fill);
+    switch (kind_) {
+        case NeuronKind::Motor:
+            painter->drawRoundedRect(QRectF(-r, -r, 2 * r, 2 * r), 5.0, 5.0);
+            break;
+        case NeuronKind::Reflex: {
+            const QPointF pts[4] = {{0, -r - 3}, {r + 3, 0}, {0, r + 3}, {-r - 3, 0}};
+            painter->drawPolygon(pts, 4);
+            break;
+        }
+        case NeuronKind::Sensory:
+        case NeuronKind::Inter:
+            painter->drawEllipse(QPointF(0, 0), r, r);
+            break;
+    }
+    painter->setPen(Qt::black);
+    QFont f = painter->font();
+    f.setPointSizeF(8.0);
+    f.setBold(true);
+    painter->setFont(f);
+    QRectF inner(-r, -r, 2 * r, 2 * r);
+    if (kind_ == NeuronKind::Sensory) {
+        painter->drawText(inner.adjusted(0, -6, 0, -6), Qt::AlignCenter, caption_);
+        f.setBold(false);
+        f.setPointSizeF(6.5);
+        painter->setFont(f);
+        painter->drawText(
+            inner.adjusted(0, 10, 0, 10), Qt::AlignCenter,
+            mode_ == SensorMode::Direct ? QCoreApplication::translate("arbib::NeuronItem", "direct")
+                                        : QCoreApplication::translate("arbib::NeuronItem", "inverse"));
+    } else {
+        painter->drawText(inner, Qt::AlignCenter, caption_);
+    }
+    if (kind_ != NeuronKind::Inter && kind_ != NeuronKind::Reflex) {
+        f.setBold(false);
+        f.setPointSizeF(6.5);
+        painter->setFont(f);
+        painter->setPen(QColor(90, 90, 90));
+        painter->drawText(QRectF(-r - 8, r + 1, 2 * r + 16, 13), Qt::AlignCenter,
+                          label_.isEmpty() ? QStringLiteral("#%1").arg(id_) : label_);
+    }
+}
+
+QVariant NeuronItem::itemChange(GraphicsItemChange change, const QVariant& value) {
+    if (change == ItemPositionHasChanged) {
+        for (SynapseItem* s : synapses_) s->adjust();
+    }
+    return QGraphicsItem::itemChange(change, value);
+}
+
+SynapseItem::SynapseItem(const Synapse& s, NeuronItem* pre, NeuronItem* post)
+    : id_(s.id), weightMv_(s.weightMv), delaySteps_(s.delaySteps), pre_(pre), post_(post) {
+    setFlags(ItemIsSelectable);
+    setZValue(0.0);
+    setToolTip(QCoreApplication::translate("arbib::SynapseItem",
+                                           "Synapse %1: %2 → %3, %4 mV, delay %5 step(s)")
+                   .arg(s.id)
+                   .arg(s.pre)
+                   .arg(s.post)
+                   .arg(s.weightMv, 0, 'g', 4)
+                   .arg(s.delaySteps));
+    pre->addSynapse(this);
+    if (post != pre)
+        post->addSynapse(this);
+    adjust();
+}
+
+QColor SynapseItem::color() const {
+    return weightMv_ >= 0.0 ? QColor(30, 130, 60) : QColor(210, 40, 40);
+}
+
+double SynapseItem::penWidth() const {
+    return 0.8 + std::min(std::abs(weightMv_), 60.0) / 60.0 * 5.2;
+}
+
+void SynapseItem::adjust() {
+    prepareGeometryChange();
+    const QPointF a = pre_->pos(), b = post_->pos();
+    loop_ = pre_ == post_;
+    if (loop_) {
+        from_ = a + QPointF(-8, -NeuronItem::kRadius);
+        to_ = a + QPointF(8, -NeuronItem::kRadius);
+        control_ = a + QPointF(0, -NeuronItem::kRadius * 3.2);
+        return;
+    }
+    const QLineF line(a, b);
+    const double len = line.length();
+    if (len < 1e-6) {
+        from_ = to_ = control_ = a;
+        return;
+    }
+    const QPointF u = (b - a) / len;
+    const QPointF side(-u.y() * kSideOffset, u.x() * kSideOffset);
+    const double ra = NeuronItem::kRadius + 2.0, rb = NeuronItem::kRadius + 4.0;
+    from_ = a + u * ra + side;
+    to_ = b - u * rb + side;
+    control_ = (from_ + to_) / 2.0;
+}
+
+QPainterPath SynapseItem::path() const {
+    QPainterPath p(from_);
+    if (loop_)
+        p.cubicTo(control_ + QPointF(-30, 0), control_ + QPointF(30, 0), to_);
+    else
+        p.lineTo(to_);
+    return p;
+}
+
+QRectF SynapseItem::boundingRect() const {
+    const double extra = penWidth() + kArrowSize + 14.0;
+    return path().boundingRect().adjusted(-extra, -extra, extra, extra);
+}
+
+QPainterPath SynapseItem::shape() const {
+    QPainterPathStroker stroker;
+    stroker.setWidth(std::max(8.0, penWidth() + 4.0));
+    return stroker.createStroke(path());
+}
+
+void SynapseItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget*) {
+    if (from_ == to_)
+        return;
+    painter->setRenderHint(QPainter::Antialiasing);
+    QColor c = color();
+    const bool selected = option->state & QStyle::State_Selected;
+    if (selected)
+        c = QColor(20, 60, 200);
+    c.setAlpha(selected ? 255 : 200);
+    painter->setPen(QPen(c, penWidth(), Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+    painter->setBrush(Qt::NoBrush);
+    const QPainterPath p = path();
+    painter->drawPath(p);
+    // Arrow head at the postsynaptic end, along the path's final direction; inhibitory
+    // synapses end in a bar, as in circuit diagrams.
+    const double angle = std::atan2(-(p.pointAtPercent(1.0) - p.pointAtPercent(0.95)).y(),
+                                    (p.pointAtPercent(1.0) - p.pointAtPercent(0.95)).x());
+    const double size = kArrowSize + penWidth();
+    painter->setPen(QPen(c, 1.0));
+    painter->setBrush(c);
+    if (weightMv_ >= 0.0) {
+        const QPointF p1 = to_ - QPointF(std::cos(angle - kPi / 7) * size,
+                                         -std::sin(angle - kPi / 7) * size);
+        const QPointF p2 = to_ - QPointF(std::cos(angle + kPi / 7) * size,
+                                         -std::sin(angle + kPi / 7) * size);
+        painter->drawPolygon(QPolygonF() << to_ << p1 << p2);
+    } else {
+        const QPointF n(std::sin(angle) * size * 0.6, std::cos(angle) * size * 0.6);
+        painter->setPen(QPen(c, std::max(2.5, penWidth()), Qt::SolidLine, Qt::RoundCap));
+        painter->drawLine(to_ - n, to_ + n);
+    }
+    if (delaySteps_ > 1) {
+        QFont f = painter->font();
+        f.setPointSizeF(7.0);
+        painter->setFont(f);
+        painter->setPen(QColor(60, 60, 60));
+        painter->drawText(p.pointAtPercent(0.5) + QPointF(4, -4),
+                          QStringLiteral("d%1").arg(delaySteps_));
+    }
+}
+
+}  // namespace arbib

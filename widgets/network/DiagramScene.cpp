@@ -1,0 +1,231 @@
+#include "network/DiagramScene.h"
+
+#include <QGraphicsLineItem>
+#include <QGraphicsSceneMouseEvent>
+#include <QUndoStack>
+#include <QtMath>
+
+#include "network/DiagramItems.h"
+#include "network/DiagramLayout.h"
+#include "network/NetworkCommands.h"
+
+namespace arbib {
+
+namespace {
+constexpr double kFade = 0.55;  // flash left after one frame without a spike
+}
+
+DiagramScene::DiagramScene(NetworkDocument* doc, QObject* parent)
+    : QGraphicsScene(parent), doc_(doc) {
+    setItemIndexMethod(QGraphicsScene::NoIndex);
+    connect(doc_, &NetworkDocument::networkChanged, this, &DiagramScene::documentChanged);
+    rebuild();
+}
+
+void DiagramScene::documentChanged(NetworkDocument::Change change) {
+    if (change == NetworkDocument::Change::Layout)
+        syncPositions();
+    else
+        rebuild();
+}
+
+void DiagramScene::setNewSynapseDefaults(double weightMv, int delaySteps) {
+    newWeightMv_ = weightMv;
+    newDelaySteps_ = std::max(1, delaySteps);
+}
+
+void DiagramScene::rebuild() {
+    const std::vector<int> selNeurons = selectedNeuronIds();
+    const std::vector<int> selSynapses = selectedSynapseIds();
+    if (rubber_) {
+        removeItem(rubber_);
+        delete rubber_;
+        rubber_ = nullptr;
+        connectFrom_ = nullptr;
+    }
+    clear();
+    neurons_.clear();
+    synapses_.clear();
+    const Network& net = doc_->network();
+    const std::map<int, QPointF> automatic = layeredLayout(net);
+    syncing_ = true;
+    for (const Neuron& n : net.neurons()) {
+        auto* item = new NeuronItem(n);
+        item->setPos(diagramPosition(n, automatic.at(n.id)));
+        addItem(item);
+        neurons_.insert(n.id, item);
+    }
+    for (const Synapse& s : net.synapses()) {
+        NeuronItem* pre = neurons_.value(s.pre, nullptr);
+        NeuronItem* post = neurons_.value(s.post, nullptr);
+        if (!pre || !post)
+            continue;  // synapse-on-synapse: not drawn
+        auto* item = new SynapseItem(s, pre, post);
+        addItem(item);
+        synapses_.insert(s.id, item);
+    }
+    syncing_ = false;
+    for (int id : selNeurons)
+        if (NeuronItem* it = neuronItem(id))
+            it->setSelected(true);
+    for (int id : selSynapses)
+        if (SynapseItem* it = synapseItem(id))
+            it->setSelected(true);
+    const QRectF bounds = itemsBoundingRect().adjusted(-60, -60, 60, 60);
+    setSceneRect(bounds.united(QRectF(-300, -60, 600, 420)));
+}
+
+void DiagramScene::syncPositions() {
+    const Network& net = doc_->network();
+    const std::map<int, QPointF> automatic = layeredLayout(net);
+    syncing_ = true;
+    for (const Neuron& n : net.neurons()) {
+        if (NeuronItem* item = neuronItem(n.id)) {
+            const QPointF p = diagramPosition(n, automatic.at(n.id));
+            if (item->pos() != p)
+                item->setPos(p);
+        }
+    }
+    syncing_ = false;
+}
+
+std::vector<int> DiagramScene::selectedNeuronIds() const {
+    std::vector<int> out;
+    for (QGraphicsItem* it : selectedItems())
+        if (it->type() == NeuronItem::Type)
+            out.push_back(static_cast<NeuronItem*>(it)->neuronId());
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+std::vector<int> DiagramScene::selectedSynapseIds() const {
+    std::vector<int> out;
+    for (QGraphicsItem* it : selectedItems())
+        if (it->type() == SynapseItem::Type)
+            out.push_back(static_cast<SynapseItem*>(it)->synapseId());
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+void DiagramScene::selectOnly(int neuronId, int synapseId) {
+    clearSelection();
+    if (NeuronItem* n = neuronItem(neuronId))
+        n->setSelected(true);
+    if (SynapseItem* s = synapseItem(synapseId))
+        s->setSelected(true);
+}
+
+void DiagramScene::setActivity(const std::vector<int>& fired) {
+    for (NeuronItem* item : std::as_const(neurons_)) {
+        if (item->flash() > 0.0)
+            item->setFlash(item->flash() < 0.05 ? 0.0 : item->flash() * kFade);
+    }
+    for (int id : fired)
+        if (NeuronItem* item = neuronItem(id))
+            item->setFlash(1.0);
+}
+
+void DiagramScene::autoLayout() {
+    const Network& net = doc_->network();
+    const std::map<int, QPointF> automatic = layeredLayout(net);
+    MoveNeuronsCommand::Moves moves;
+    for (const Neuron& n : net.neurons()) {
+        const QPointF p = automatic.at(n.id);
+        DiagramPosition from{n.diagramX, n.diagramY}, to{p.x(), p.y()};
+        if (!(from == to))
+            moves[n.id] = {from, to};
+    }
+    if (moves.empty())
+        return;
+    auto* cmd = new MoveNeuronsCommand(doc_, std::move(moves));
+    cmd->setText(tr("Automatic layout"));
+    doc_->undoStack()->push(cmd);
+}
+
+NeuronItem* DiagramScene::neuronAt(const QPointF& scenePos) const {
+    for (QGraphicsItem* it : items(scenePos))
+        if (it->type() == NeuronItem::Type)
+            return static_cast<NeuronItem*>(it);
+    return nullptr;
+}
+
+void DiagramScene::mousePressEvent(QGraphicsSceneMouseEvent* event) {
+    if (event->button() == Qt::LeftButton) {
+        NeuronItem* from = neuronAt(event->scenePos());
+        if (from && (connectMode_ || (event->modifiers() & Qt::ShiftModifier))) {
+            connectFrom_ = from;
+            rubber_ = new QGraphicsLineItem(QLineF(from->pos(), event->scenePos()));
+            rubber_->setPen(QPen(QColor(20, 60, 200), 2.0, Qt::DashLine));
+            rubber_->setZValue(5.0);
+            addItem(rubber_);
+            event->accept();
+            return;
+        }
+    }
+    QGraphicsScene::mousePressEvent(event);
+    if (event->button() == Qt::LeftButton && mouseGrabberItem() &&
+        mouseGrabberItem()->type() == NeuronItem::Type) {
+        dragging_ = true;
+        ++dragSerial_;
+        dragStart_.clear();
+        for (QGraphicsItem* it : selectedItems())
+            if (it->type() == NeuronItem::Type)
+                dragStart_.insert(static_cast<NeuronItem*>(it)->neuronId(), it->pos());
+    }
+}
+
+void DiagramScene::mouseMoveEvent(QGraphicsSceneMouseEvent* event) {
+    if (rubber_) {
+        rubber_->setLine(QLineF(rubber_->line().p1(), event->scenePos()));
+        event->accept();
+        return;
+    }
+    QGraphicsScene::mouseMoveEvent(event);
+    if (dragging_)
+        pushDragMove();
+}
+
+void DiagramScene::pushDragMove() {
+    MoveNeuronsCommand::Moves moves;
+    for (auto it = dragStart_.constBegin(); it != dragStart_.constEnd(); ++it) {
+        const NeuronItem* item = neuronItem(it.key());
+        const Neuron* n = doc_->network().findNeuron(it.key());
+        if (!item || !n)
+            continue;
+        // "from" is where the neuron was before this drag (the model's value, which may be
+        // the automatic layout); merging keeps the first "from" and the last "to".
+        DiagramPosition from{n->diagramX, n->diagramY};
+        DiagramPosition to{item->pos().x(), item->pos().y()};
+        if (!(from == to))
+            moves[it.key()] = {from, to};
+    }
+    if (!moves.empty())
+        doc_->undoStack()->push(new MoveNeuronsCommand(doc_, std::move(moves), dragSerial_));
+}
+
+void DiagramScene::mouseReleaseEvent(QGraphicsSceneMouseEvent* event) {
+    if (rubber_) {
+        NeuronItem* to = neuronAt(event->scenePos());
+        NeuronItem* from = connectFrom_;
+        removeItem(rubber_);
+        delete rubber_;
+        rubber_ = nullptr;
+        connectFrom_ = nullptr;
+        if (to && from) {
+            Synapse s;
+            s.pre = from->neuronId();
+            s.post = to->neuronId();
+            s.weightMv = newWeightMv_;
+            s.delaySteps = newDelaySteps_;
+            auto* cmd = new AddSynapseCommand(doc_, s);
+            doc_->undoStack()->push(cmd);
+            selectOnly(0, cmd->synapseId());
+        }
+        event->accept();
+        return;
+    }
+    QGraphicsScene::mouseReleaseEvent(event);
+    dragging_ = false;
+}
+
+}  // namespace arbib

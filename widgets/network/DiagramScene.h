@@ -1,0 +1,78 @@
+#pragma once
+#include <QGraphicsScene>
+#include <QHash>
+#include <QPointF>
+#include <vector>
+
+#include "network/NetworkDocument.h"
+
+class QGraphicsLineItem;
+
+namespace arbib {
+
+class NeuronItem;
+class SynapseItem;
+
+/// The network diagram: rebuilt from the NetworkDocument after every structural or value
+/// change (selection kept by id), item positions synced after layout changes. Neurons with a
+/// saved diagram position are drawn there, the others by layeredLayout(). User gestures become
+/// undo commands on the document: dragging neurons pushes MoveNeuronsCommand (merged per drag);
+/// in connect mode (or with Shift held) dragging from one neuron to another pushes an
+/// AddSynapseCommand. setActivity() makes neurons flash as they fire.
+class DiagramScene : public QGraphicsScene {
+    Q_OBJECT
+public:
+    explicit DiagramScene(NetworkDocument* doc, QObject* parent = nullptr);
+
+    NeuronItem* neuronItem(int id) const { return neurons_.value(id, nullptr); }
+    SynapseItem* synapseItem(int id) const { return synapses_.value(id, nullptr); }
+    int neuronItemCount() const { return static_cast<int>(neurons_.size()); }
+    int synapseItemCount() const { return static_cast<int>(synapses_.size()); }
+
+    std::vector<int> selectedNeuronIds() const;
+    std::vector<int> selectedSynapseIds() const;
+    void selectOnly(int neuronId, int synapseId);
+
+    /// True: a left drag from a neuron draws a new synapse instead of moving it.
+    void setConnectMode(bool on) { connectMode_ = on; }
+    bool connectMode() const { return connectMode_; }
+    /// Weight (mV) and delay of synapses drawn by hand.
+    void setNewSynapseDefaults(double weightMv, int delaySteps);
+
+    /// Neurons that fired since the last call flash; the others fade out.
+    void setActivity(const std::vector<int>& firedNeuronIds);
+
+    /// Pushes one MoveNeuronsCommand giving every neuron its automatic layered position.
+    void autoLayout();
+
+public slots:
+    void rebuild();
+    void syncPositions();
+
+protected:
+    void mousePressEvent(QGraphicsSceneMouseEvent* event) override;
+    void mouseMoveEvent(QGraphicsSceneMouseEvent* event) override;
+    void mouseReleaseEvent(QGraphicsSceneMouseEvent* event) override;
+
+private:
+    void documentChanged(NetworkDocument::Change change);
+    NeuronItem* neuronAt(const QPointF& scenePos) const;
+    void pushDragMove();
+
+    NetworkDocument* doc_;
+    QHash<int, NeuronItem*> neurons_;
+    QHash<int, SynapseItem*> synapses_;
+    bool connectMode_ = false;
+    double newWeightMv_ = 20.0;
+    int newDelaySteps_ = 1;
+
+    QGraphicsLineItem* rubber_ = nullptr;
+    NeuronItem* connectFrom_ = nullptr;
+
+    bool dragging_ = false;
+    int dragSerial_ = 0;
+    QHash<int, QPointF> dragStart_;
+    bool syncing_ = false;
+};
+
+}  // namespace arbib

@@ -1,0 +1,85 @@
+#pragma once
+#include <QHash>
+#include <QTimer>
+#include <QWidget>
+#include <set>
+#include <vector>
+
+#include "network/Network.h"
+#include "sim/ActivityFrame.h"
+
+class QCustomPlot;
+class QCPGraph;
+class QComboBox;
+class QDoubleSpinBox;
+class QToolButton;
+
+namespace arbib {
+
+/// The live plots dock (QCustomPlot, as in the paper's Figures 3 and 4): a spike raster of all
+/// neurons (one row each: sensory, then inter/reflex, then motor), membrane-potential traces of
+/// chosen neurons (the four motor neurons by default) and the sensors (IR or light, left axis)
+/// with the wheel speeds (right axis, mm/s). Time (s) scrolls over a chosen window.
+///
+/// Data arrives in ActivityFrames (appended at once, older than twice the window trimmed);
+/// replots happen at most ~30 times a second from a timer, with rpQueuedReplot. Potentials are
+/// sampled once per recorded control step (after its last neuron substep), not per substep.
+class LivePlots : public QWidget {
+    Q_OBJECT
+public:
+    explicit LivePlots(QWidget* parent = nullptr);
+
+    /// The network whose neurons are plotted: rows of the raster and the traceable neurons.
+    /// Traces keep the chosen neurons that still exist, else the motor neurons.
+    void setNetwork(const Network& net);
+    void setTracedNeurons(const std::set<int>& ids);
+    const std::set<int>& tracedNeurons() const { return traced_; }
+    /// Seconds of simulated time shown.
+    void setWindowSeconds(double s);
+
+    QCustomPlot* rasterPlot() const { return raster_; }
+    QCustomPlot* tracePlot() const { return traces_; }
+    QCustomPlot* sensorPlot() const { return sensors_; }
+    /// Points held by the raster and by all traces (for tests).
+    int rasterPointCount() const;
+    int tracePointCount() const;
+
+    /// Saves the three plots stacked into one PNG or (by suffix) PDF; false with `error` set.
+    bool exportFile(const QString& path, QString* error);
+
+public slots:
+    void addFrame(const arbib::ActivityFrame& frame);
+    void clear();
+    void exportPlots();
+
+private:
+    void replotIfDirty();
+    void rebuildTraces();
+    void rebuildSensorGraphs();
+    void updateTraceMenu();
+    void trim();
+
+    QCustomPlot* raster_;
+    QCustomPlot* traces_;
+    QCustomPlot* sensors_;
+    QCPGraph* spikes_ = nullptr;
+    std::vector<QCPGraph*> traceGraphs_;
+    std::vector<int> traceIds_;
+    std::vector<QCPGraph*> sensorGraphs_;
+    QCPGraph* leftWheel_ = nullptr;
+    QCPGraph* rightWheel_ = nullptr;
+    QComboBox* sensorKind_ = nullptr;
+    QDoubleSpinBox* window_ = nullptr;
+    QToolButton* traceButton_ = nullptr;
+
+    Network net_;
+    QHash<int, int> row_;  ///< neuron id -> raster row
+    std::set<int> traced_;
+    bool userChoseTraces_ = false;
+    double now_ = 0.0;       ///< latest time (s) received
+    double windowS_ = 10.0;
+    bool dirty_ = false;
+    QTimer replotTimer_;
+};
+
+}  // namespace arbib
