@@ -65,6 +65,16 @@ double doubleOption(const QCommandLineParser& p, const QString& name, double min
     return v;
 }
 
+void applyRunSizeOptions(const QCommandLineParser& p, EvolutionConfig& config) {
+    config.runs = static_cast<int>(intOption(p, QStringLiteral("runs"), 1, 1000, config.runs));
+    config.generations = static_cast<int>(
+        intOption(p, QStringLiteral("generations"), 1, 1000000, config.generations));
+    config.populationSize = static_cast<int>(
+        intOption(p, QStringLiteral("population"), 2, 100000, config.populationSize));
+    config.seed = static_cast<std::uint64_t>(intOption(
+        p, QStringLiteral("seed"), 0, 9007199254740991LL, static_cast<long long>(config.seed)));
+}
+
 QString requiredOption(const QCommandLineParser& p, const QString& name) {
     if (!p.isSet(name) || p.value(name).isEmpty()) {
         throw InputError(QStringLiteral("--") + name, QStringLiteral("this option is required"));

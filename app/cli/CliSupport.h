@@ -5,6 +5,7 @@
 #include <QString>
 #include <functional>
 
+#include "evolution/EvolutionConfig.h"
 #include "network/Network.h"
 #include "world/World.h"
 
@@ -23,6 +24,10 @@ long long intOption(const QCommandLineParser& p, const QString& name, long long 
                     long long fallback);
 double doubleOption(const QCommandLineParser& p, const QString& name, double min, double max,
                     double fallback);
+/// Applies --runs, --generations, --population and --seed (when given) to `config`, with
+/// their ranges checked (the options `arbib evolve` and `arbib reproduce` share).
+void applyRunSizeOptions(const QCommandLineParser& p, EvolutionConfig& config);
+
 /// A required option's value; throws InputError when absent.
 QString requiredOption(const QCommandLineParser& p, const QString& name);
 

@@ -145,15 +145,7 @@ int evolveCommand(const QStringList& args) {
                                  QStringLiteral("expected a name or file"));
             }
         }
-        config.runs =
-            static_cast<int>(intOption(parser, QStringLiteral("runs"), 1, 1000, config.runs));
-        config.generations = static_cast<int>(
-            intOption(parser, QStringLiteral("generations"), 1, 1000000, config.generations));
-        config.populationSize = static_cast<int>(
-            intOption(parser, QStringLiteral("population"), 2, 100000, config.populationSize));
-        config.seed = static_cast<std::uint64_t>(intOption(parser, QStringLiteral("seed"), 0,
-                                                           9007199254740991LL,
-                                                           static_cast<long long>(config.seed)));
+        applyRunSizeOptions(parser, config);
         checkEvolutionConfig(config, QStringLiteral("arbib evolve"));
         if (parser.isSet(QStringLiteral("print-config"))) {
             std::fputs(evolutionConfigBytes(config).constData(), stdout);
