@@ -7,15 +7,8 @@ target_compile_definitions(arbib-workbench PRIVATE
 set_target_properties(arbib-workbench PROPERTIES AUTOMOC ON)
 
 # Resources keep their repository paths: :/examples/networks/figure2.json, :/resources/....
-set(arbib_workbench_resources ${PROJECT_SOURCE_DIR}/resources/arbib-workbench.svg)
-set(arbib_default_network ${PROJECT_SOURCE_DIR}/examples/networks/figure2.json)
-# Re-configure when a file appears in examples/networks, so the example is picked up once written.
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/networks)
-if(EXISTS ${arbib_default_network})
-  list(APPEND arbib_workbench_resources ${arbib_default_network})
-else()
-  message(WARNING "${arbib_default_network} is missing: arbib-workbench will start without a network")
-endif()
+set(arbib_workbench_resources ${PROJECT_SOURCE_DIR}/resources/arbib-workbench.svg
+                              ${PROJECT_SOURCE_DIR}/examples/networks/figure2.json)
 qt_add_resources(arbib-workbench "workbench"
   PREFIX "/"
   BASE ${PROJECT_SOURCE_DIR}
