@@ -29,12 +29,14 @@ Pose parseStart(const QString& text) {
     if (parts.size() == 3) {
         const Pose p{parts[0].toDouble(&ok[0]), parts[1].toDouble(&ok[1]),
                      parts[2].toDouble(&ok[2]) * M_PI / 180.0};
-        if (ok[0] && ok[1] && ok[2] && std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta)) {
+        if (ok[0] && ok[1] && ok[2] && std::isfinite(p.x) && std::isfinite(p.y) &&
+            std::isfinite(p.theta)) {
             return p;
         }
     }
-    throw InputError(QStringLiteral("--start"),
-                     QStringLiteral("expected X_M,Y_M,THETA_DEG (e.g. 0.8,0.2,90), got '%1'").arg(text));
+    throw InputError(
+        QStringLiteral("--start"),
+        QStringLiteral("expected X_M,Y_M,THETA_DEG (e.g. 0.8,0.2,90), got '%1'").arg(text));
 }
 
 /// How a serial run is set up (the options that matter for a real robot).
@@ -42,14 +44,15 @@ struct SerialRun {
     SerialLinkParams link;
     ControlLoopParams loop;
     QString calibrationName;
-    long long steps = 0;    ///< stop after this many control steps (0 = no limit)
-    double seconds = 0.0;   ///< stop after this many wall-clock seconds (0 = no limit)
+    long long steps = 0;   ///< stop after this many control steps (0 = no limit)
+    double seconds = 0.0;  ///< stop after this many wall-clock seconds (0 = no limit)
     bool quiet = false;
 };
 
 /// Drives the robot on `run.link` with `network` until the step or time limit, SIGINT/SIGTERM or
 /// a link failure; every exit path leaves the robot with D,0,0 when the link still works.
-int runOnSerial(const SerialRun& run, const Network& network, TraceWriter* trace, SpikeWriter* spikes) {
+int runOnSerial(const SerialRun& run, const Network& network, TraceWriter* trace,
+                SpikeWriter* spikes) {
     SerialLink link(run.link);
     ControlLoop control(&link, network, run.loop);
     SignalWatcher signalWatcher;
@@ -65,27 +68,34 @@ int runOnSerial(const SerialRun& run, const Network& network, TraceWriter* trace
     long long spikeCount = 0;
 
     QObject::connect(&link, &RobotLink::opened, &events, [&](const QString& version) {
-        if (!run.quiet) out(QStringLiteral("connected to %1 (%2)").arg(link.description(), version));
+        if (!run.quiet)
+            out(QStringLiteral("connected to %1 (%2)").arg(link.description(), version));
         started = true;
         control.start();
-        if (run.seconds > 0.0) limit.start(static_cast<int>(std::lround(run.seconds * 1000.0)));
+        if (run.seconds > 0.0)
+            limit.start(static_cast<int>(std::lround(run.seconds * 1000.0)));
     });
     QObject::connect(&link, &RobotLink::failed, &events, [&](LinkError, const QString& message) {
-        if (started) return;  // the control loop reports failures once it runs
+        if (started)
+            return;  // the control loop reports failures once it runs
         failure = message;
         status = kExitFailure;
         events.quit();
     });
     QObject::connect(&control, &ControlLoop::stepped, &events, [&](const RobotStep& s) {
-        if (trace) trace->append(s.toStepRecord());
-        if (spikes) spikes->append(control.controller().lastSpikes());
+        if (trace)
+            trace->append(s.toStepRecord());
+        if (spikes)
+            spikes->append(control.controller().lastSpikes());
         spikeCount += static_cast<long long>(control.controller().lastSpikes().size());
-        if (run.steps > 0 && s.step + 1 >= run.steps) control.stop();
+        if (run.steps > 0 && s.step + 1 >= run.steps)
+            control.stop();
     });
-    QObject::connect(&control, &ControlLoop::failed, &events, [&](LinkError, const QString& message) {
-        failure = message;
-        status = kExitFailure;
-    });
+    QObject::connect(&control, &ControlLoop::failed, &events,
+                     [&](LinkError, const QString& message) {
+                         failure = message;
+                         status = kExitFailure;
+                     });
     QObject::connect(&control, &ControlLoop::finished, &events, [&] { events.quit(); });
     QObject::connect(&limit, &QTimer::timeout, &events, [&] { control.stop(); });
     QObject::connect(&guard, &QTimer::timeout, &events, [&] { events.quit(); });
@@ -101,25 +111,35 @@ int runOnSerial(const SerialRun& run, const Network& network, TraceWriter* trace
     link.open();
     events.exec();
     link.close();  // D,0,0 once more, then close
-    if (trace) trace->finish();
-    if (spikes) spikes->finish();
+    if (trace)
+        trace->finish();
+    if (spikes)
+        spikes->finish();
 
     if (signalWatcher.lastSignal() != 0) {
-        err(QStringLiteral("arbib run: stopped by signal %1; sent D,0,0").arg(signalWatcher.lastSignal()));
-        if (status == kExitOk) status = signalWatcher.exitStatus();
+        err(QStringLiteral("arbib run: stopped by signal %1; sent D,0,0")
+                .arg(signalWatcher.lastSignal()));
+        if (status == kExitOk)
+            status = signalWatcher.exitStatus();
     }
-    if (!failure.isEmpty()) err(QStringLiteral("arbib: ") + failure);
+    if (!failure.isEmpty())
+        err(QStringLiteral("arbib: ") + failure);
     if (!run.quiet && started) {
         const Pose& end = control.odometry().pose();
         out(QStringLiteral("steps %1  wall %2 s  loop rate %3 Hz (control period %4 ms)  spikes %5")
                 .arg(control.stepCount())
-                .arg(control.meanRateHz() > 0 ? static_cast<double>(control.stepCount()) / control.meanRateHz() : 0.0, 0, 'f', 2)
+                .arg(control.meanRateHz() > 0
+                         ? static_cast<double>(control.stepCount()) / control.meanRateHz()
+                         : 0.0,
+                     0, 'f', 2)
                 .arg(control.meanRateHz(), 0, 'f', 1)
                 .arg(run.loop.controlPeriodS * 1000.0, 0, 'f', 0)
                 .arg(spikeCount));
         out(QStringLiteral("odometry: travelled %1 m  final pose x=%2 m y=%3 m theta=%4 deg")
-                .arg(control.odometry().pathLengthM(), 0, 'f', 3).arg(end.x, 0, 'f', 3)
-                .arg(end.y, 0, 'f', 3).arg(end.theta * 180.0 / M_PI, 0, 'f', 1));
+                .arg(control.odometry().pathLengthM(), 0, 'f', 3)
+                .arg(end.x, 0, 'f', 3)
+                .arg(end.y, 0, 'f', 3)
+                .arg(end.theta * 180.0 / M_PI, 0, 'f', 1));
     }
     return status;
 }
@@ -133,23 +153,53 @@ int runCommand(const QStringList& args) {
             "(--robot serial:DEVICE)."));
         p.addHelpOption();
         p.addOptions({
-            {QStringLiteral("network"), QStringLiteral("Network file (JSON)."), QStringLiteral("FILE")},
-            {QStringLiteral("world"), QStringLiteral("Built-in world (arena, lamps) or a .json/.world file. Default: arena."), QStringLiteral("NAME|FILE")},
-            {QStringLiteral("steps"), QStringLiteral("Control steps to run (default 10019)."), QStringLiteral("N")},
-            {QStringLiteral("seconds"), QStringLiteral("Simulated seconds to run, instead of --steps."), QStringLiteral("S")},
-            {QStringLiteral("seed"), QStringLiteral("Seed of the sensor and motor noise (default 1)."), QStringLiteral("N")},
-            {QStringLiteral("trace"), QStringLiteral("Write the per-step trace CSV here."), QStringLiteral("FILE")},
-            {QStringLiteral("spikes"), QStringLiteral("Write the spike log CSV (time_ms,neuron_id) here."), QStringLiteral("FILE")},
-            {QStringLiteral("start"), QStringLiteral("Start pose instead of the world's: x_m,y_m,theta_deg."), QStringLiteral("POSE")},
-            {QStringLiteral("ir-model"), QStringLiteral("IR model: michel (default) or khepera2."), QStringLiteral("MODEL")},
+            {QStringLiteral("network"), QStringLiteral("Network file (JSON)."),
+             QStringLiteral("FILE")},
+            {QStringLiteral("world"),
+             QStringLiteral(
+                 "Built-in world (arena, lamps) or a .json/.world file. Default: arena."),
+             QStringLiteral("NAME|FILE")},
+            {QStringLiteral("steps"), QStringLiteral("Control steps to run (default 10019)."),
+             QStringLiteral("N")},
+            {QStringLiteral("seconds"),
+             QStringLiteral("Simulated seconds to run, instead of --steps."), QStringLiteral("S")},
+            {QStringLiteral("seed"),
+             QStringLiteral("Seed of the sensor and motor noise (default 1)."),
+             QStringLiteral("N")},
+            {QStringLiteral("trace"), QStringLiteral("Write the per-step trace CSV here."),
+             QStringLiteral("FILE")},
+            {QStringLiteral("spikes"),
+             QStringLiteral("Write the spike log CSV (time_ms,neuron_id) here."),
+             QStringLiteral("FILE")},
+            {QStringLiteral("start"),
+             QStringLiteral("Start pose instead of the world's: x_m,y_m,theta_deg."),
+             QStringLiteral("POSE")},
+            {QStringLiteral("ir-model"), QStringLiteral("IR model: michel (default) or khepera2."),
+             QStringLiteral("MODEL")},
             {QStringLiteral("no-noise"), QStringLiteral("Switch off sensor and motor noise.")},
             {QStringLiteral("quiet"), QStringLiteral("Print nothing on success.")},
-            {QStringLiteral("robot"), QStringLiteral("sim (default) or serial:DEVICE, a real or emulated Khepera on a serial port."), QStringLiteral("ROBOT")},
-            {QStringLiteral("baud"), QStringLiteral("Serial: 9600, 19200, 38400 (default), 57600 or 115200."), QStringLiteral("B")},
-            {QStringLiteral("calibration"), QStringLiteral("Serial: sensor calibration khepera2 (default), none, or an arbib-calibration JSON file."), QStringLiteral("NAME|FILE")},
-            {QStringLiteral("max-speed"), QStringLiteral("Serial: D speed units at full motor command, 1..127 (default 10 = 0.08 m/s)."), QStringLiteral("UNITS")},
-            {QStringLiteral("odometry-every"), QStringLiteral("Serial: read the position counters every K steps, 0 = never (default 1)."), QStringLiteral("K")},
-            {QStringLiteral("timeout"), QStringLiteral("Serial: reply timeout per attempt in ms (default 500; 3 retries)."), QStringLiteral("MS")},
+            {QStringLiteral("robot"),
+             QStringLiteral(
+                 "sim (default) or serial:DEVICE, a real or emulated Khepera on a serial port."),
+             QStringLiteral("ROBOT")},
+            {QStringLiteral("baud"),
+             QStringLiteral("Serial: 9600, 19200, 38400 (default), 57600 or 115200."),
+             QStringLiteral("B")},
+            {QStringLiteral("calibration"),
+             QStringLiteral("Serial: sensor calibration khepera2 (default), none, or an "
+                            "arbib-calibration JSON file."),
+             QStringLiteral("NAME|FILE")},
+            {QStringLiteral("max-speed"),
+             QStringLiteral(
+                 "Serial: D speed units at full motor command, 1..127 (default 10 = 0.08 m/s)."),
+             QStringLiteral("UNITS")},
+            {QStringLiteral("odometry-every"),
+             QStringLiteral(
+                 "Serial: read the position counters every K steps, 0 = never (default 1)."),
+             QStringLiteral("K")},
+            {QStringLiteral("timeout"),
+             QStringLiteral("Serial: reply timeout per attempt in ms (default 500; 3 retries)."),
+             QStringLiteral("MS")},
         });
         parseOrThrow(p, QStringLiteral("run"), args);
         if (p.isSet(QStringLiteral("help"))) {
@@ -157,33 +207,43 @@ int runCommand(const QStringList& args) {
             return kExitOk;
         }
         if (p.isSet(QStringLiteral("steps")) && p.isSet(QStringLiteral("seconds"))) {
-            throw InputError(QStringLiteral("arbib run"), QStringLiteral("give --steps or --seconds, not both"));
+            throw InputError(QStringLiteral("arbib run"),
+                             QStringLiteral("give --steps or --seconds, not both"));
         }
-        const QString robot = p.isSet(QStringLiteral("robot")) ? p.value(QStringLiteral("robot")) : QStringLiteral("sim");
+        const QString robot = p.isSet(QStringLiteral("robot")) ? p.value(QStringLiteral("robot"))
+                                                               : QStringLiteral("sim");
         const bool serial = robot.startsWith(QLatin1String("serial:"));
         if (!serial && robot != QLatin1String("sim")) {
-            throw InputError(QStringLiteral("--robot"), QStringLiteral("expected sim or serial:DEVICE, got '%1'").arg(robot));
+            throw InputError(QStringLiteral("--robot"),
+                             QStringLiteral("expected sim or serial:DEVICE, got '%1'").arg(robot));
         }
         if (serial && robot.size() == 7) {
-            throw InputError(QStringLiteral("--robot"), QStringLiteral("serial: needs a device, e.g. serial:/dev/ttyUSB0"));
+            throw InputError(QStringLiteral("--robot"),
+                             QStringLiteral("serial: needs a device, e.g. serial:/dev/ttyUSB0"));
         }
         for (const char* opt : {"baud", "calibration", "max-speed", "odometry-every", "timeout"}) {
             if (!serial && p.isSet(QLatin1String(opt))) {
-                throw InputError(QStringLiteral("--%1").arg(QLatin1String(opt)), QStringLiteral("only with --robot serial:DEVICE"));
+                throw InputError(QStringLiteral("--%1").arg(QLatin1String(opt)),
+                                 QStringLiteral("only with --robot serial:DEVICE"));
             }
         }
         const QString networkPath = requiredOption(p, QStringLiteral("network"));
-        const QString worldArg = p.isSet(QStringLiteral("world")) ? p.value(QStringLiteral("world")) : QStringLiteral("arena");
+        const QString worldArg = p.isSet(QStringLiteral("world")) ? p.value(QStringLiteral("world"))
+                                                                  : QStringLiteral("arena");
 
         SimulationParams params;
-        params.seed = static_cast<std::uint64_t>(intOption(p, QStringLiteral("seed"), 0, (1ll << 62), 1));
-        const QString irModel = p.isSet(QStringLiteral("ir-model")) ? p.value(QStringLiteral("ir-model")) : QStringLiteral("michel");
+        params.seed =
+            static_cast<std::uint64_t>(intOption(p, QStringLiteral("seed"), 0, (1ll << 62), 1));
+        const QString irModel = p.isSet(QStringLiteral("ir-model"))
+                                    ? p.value(QStringLiteral("ir-model"))
+                                    : QStringLiteral("michel");
         if (irModel == QLatin1String("michel")) {
             params.robot.irModel = IrModel::Michel1996;
         } else if (irModel == QLatin1String("khepera2")) {
             params.robot.irModel = IrModel::KheperaII;
         } else {
-            throw InputError(QStringLiteral("--ir-model"), QStringLiteral("expected michel or khepera2, got '%1'").arg(irModel));
+            throw InputError(QStringLiteral("--ir-model"),
+                             QStringLiteral("expected michel or khepera2, got '%1'").arg(irModel));
         }
         if (p.isSet(QStringLiteral("no-noise"))) {
             params.robot.sensorNoise = false;
@@ -191,29 +251,39 @@ int runCommand(const QStringList& args) {
         }
         long long steps = intOption(p, QStringLiteral("steps"), 1, 100000000, kDefaultSteps);
         if (p.isSet(QStringLiteral("seconds"))) {
-            const double s = doubleOption(p, QStringLiteral("seconds"), params.controlPeriodS, 3.0e6, 0);
+            const double s =
+                doubleOption(p, QStringLiteral("seconds"), params.controlPeriodS, 3.0e6, 0);
             steps = std::llround(s / params.controlPeriodS);
         }
 
         const Network network = readNetworkFile(networkPath);
         World world = loadWorld(worldArg);
-        if (p.isSet(QStringLiteral("start"))) world.robotStart = parseStart(p.value(QStringLiteral("start")));
+        if (p.isSet(QStringLiteral("start")))
+            world.robotStart = parseStart(p.value(QStringLiteral("start")));
 
         if (serial) {
             SerialRun run;
             run.link.device = robot.mid(7);
-            run.link.baudRate = static_cast<qint32>(intOption(p, QStringLiteral("baud"), 1, 4000000, 38400));
+            run.link.baudRate =
+                static_cast<qint32>(intOption(p, QStringLiteral("baud"), 1, 4000000, 38400));
             if (!SerialLink::isSupportedBaudRate(run.link.baudRate)) {
-                throw InputError(QStringLiteral("--baud"),
-                                 QStringLiteral("expected 9600, 19200, 38400, 57600 or 115200, got '%1'").arg(run.link.baudRate));
+                throw InputError(
+                    QStringLiteral("--baud"),
+                    QStringLiteral("expected 9600, 19200, 38400, 57600 or 115200, got '%1'")
+                        .arg(run.link.baudRate));
             }
-            run.link.timeoutMs = static_cast<int>(intOption(p, QStringLiteral("timeout"), 10, 60000, 500));
-            run.calibrationName = p.isSet(QStringLiteral("calibration")) ? p.value(QStringLiteral("calibration")) : QStringLiteral("khepera2");
+            run.link.timeoutMs =
+                static_cast<int>(intOption(p, QStringLiteral("timeout"), 10, 60000, 500));
+            run.calibrationName = p.isSet(QStringLiteral("calibration"))
+                                      ? p.value(QStringLiteral("calibration"))
+                                      : QStringLiteral("khepera2");
             run.loop.calibration = RobotCalibration::load(run.calibrationName);
             run.loop.controlPeriodS = params.controlPeriodS;
             run.loop.neuronSubsteps = params.neuronSubsteps;
-            run.loop.motors.maxUnits = static_cast<int>(intOption(p, QStringLiteral("max-speed"), 1, 127, 10));
-            run.loop.odometryEvery = static_cast<int>(intOption(p, QStringLiteral("odometry-every"), 0, 1000000, 1));
+            run.loop.motors.maxUnits =
+                static_cast<int>(intOption(p, QStringLiteral("max-speed"), 1, 127, 10));
+            run.loop.odometryEvery =
+                static_cast<int>(intOption(p, QStringLiteral("odometry-every"), 0, 1000000, 1));
             run.loop.wheelBaseM = params.robot.wheelBase;
             run.loop.start = world.robotStart;
             run.quiet = p.isSet(QStringLiteral("quiet"));
@@ -224,33 +294,53 @@ int runCommand(const QStringList& args) {
             }
             const QStringList serialComments{
                 QStringLiteral("arbib %1 run").arg(QStringLiteral(ARBIB_VERSION)),
-                QStringLiteral("network=%1 robot=%2 baud=%3 calibration=%4 max_speed_units=%5 odometry_every=%6")
-                    .arg(networkPath, robot).arg(run.link.baudRate).arg(run.calibrationName)
-                    .arg(run.loop.motors.maxUnits).arg(run.loop.odometryEvery),
+                QStringLiteral("network=%1 robot=%2 baud=%3 calibration=%4 max_speed_units=%5 "
+                               "odometry_every=%6")
+                    .arg(networkPath, robot)
+                    .arg(run.link.baudRate)
+                    .arg(run.calibrationName)
+                    .arg(run.loop.motors.maxUnits)
+                    .arg(run.loop.odometryEvery),
                 QStringLiteral("control_period_s=%1 neuron_substeps=%2 %3")
-                    .arg(params.controlPeriodS).arg(params.neuronSubsteps)
-                    .arg(run.seconds > 0 ? QStringLiteral("seconds=%1").arg(run.seconds) : QStringLiteral("steps=%1").arg(run.steps)),
-                QStringLiteral("real robot: t_s wall clock; x_m,y_m,theta_rad odometry from the world's start pose; "
-                               "ir/light raw robot values; speeds = D units x 0.008 m/s; collision not measured (0)"),
+                    .arg(params.controlPeriodS)
+                    .arg(params.neuronSubsteps)
+                    .arg(run.seconds > 0 ? QStringLiteral("seconds=%1").arg(run.seconds)
+                                         : QStringLiteral("steps=%1").arg(run.steps)),
+                QStringLiteral("real robot: t_s wall clock; x_m,y_m,theta_rad odometry from the "
+                               "world's start pose; "
+                               "ir/light raw robot values; speeds = D units x 0.008 m/s; collision "
+                               "not measured (0)"),
             };
             std::unique_ptr<TraceWriter> serialTrace;
             std::unique_ptr<SpikeWriter> serialSpikes;
-            if (p.isSet(QStringLiteral("trace"))) serialTrace = std::make_unique<TraceWriter>(p.value(QStringLiteral("trace")), serialComments);
-            if (p.isSet(QStringLiteral("spikes"))) serialSpikes = std::make_unique<SpikeWriter>(p.value(QStringLiteral("spikes")), serialComments);
+            if (p.isSet(QStringLiteral("trace")))
+                serialTrace =
+                    std::make_unique<TraceWriter>(p.value(QStringLiteral("trace")), serialComments);
+            if (p.isSet(QStringLiteral("spikes")))
+                serialSpikes = std::make_unique<SpikeWriter>(p.value(QStringLiteral("spikes")),
+                                                             serialComments);
             return runOnSerial(run, network, serialTrace.get(), serialSpikes.get());
         }
 
         const QStringList comments{
             QStringLiteral("arbib %1 run").arg(QStringLiteral(ARBIB_VERSION)),
-            QStringLiteral("network=%1 world=%2 seed=%3 steps=%4").arg(networkPath, worldArg).arg(params.seed).arg(steps),
+            QStringLiteral("network=%1 world=%2 seed=%3 steps=%4")
+                .arg(networkPath, worldArg)
+                .arg(params.seed)
+                .arg(steps),
             QStringLiteral("control_period_s=%1 neuron_substeps=%2 ir_model=%3 noise=%4")
-                .arg(params.controlPeriodS).arg(params.neuronSubsteps).arg(irModel)
-                .arg(p.isSet(QStringLiteral("no-noise")) ? QStringLiteral("off") : QStringLiteral("on")),
+                .arg(params.controlPeriodS)
+                .arg(params.neuronSubsteps)
+                .arg(irModel)
+                .arg(p.isSet(QStringLiteral("no-noise")) ? QStringLiteral("off")
+                                                         : QStringLiteral("on")),
         };
         std::unique_ptr<TraceWriter> trace;
         std::unique_ptr<SpikeWriter> spikes;
-        if (p.isSet(QStringLiteral("trace"))) trace = std::make_unique<TraceWriter>(p.value(QStringLiteral("trace")), comments);
-        if (p.isSet(QStringLiteral("spikes"))) spikes = std::make_unique<SpikeWriter>(p.value(QStringLiteral("spikes")), comments);
+        if (p.isSet(QStringLiteral("trace")))
+            trace = std::make_unique<TraceWriter>(p.value(QStringLiteral("trace")), comments);
+        if (p.isSet(QStringLiteral("spikes")))
+            spikes = std::make_unique<SpikeWriter>(p.value(QStringLiteral("spikes")), comments);
 
         Simulation sim(world, network, params);
         std::vector<StepRecord> records;
@@ -258,21 +348,31 @@ int runCommand(const QStringList& args) {
         long long spikeCount = 0;
         for (long long i = 0; i < steps; ++i) {
             sim.step();
-            if (trace) trace->append(sim.lastRecord());
-            if (spikes) spikes->append(sim.lastSpikes());
+            if (trace)
+                trace->append(sim.lastRecord());
+            if (spikes)
+                spikes->append(sim.lastSpikes());
             spikeCount += static_cast<long long>(sim.lastSpikes().size());
-            if (records.size() < 2000000) records.push_back(sim.lastRecord());
+            if (records.size() < 2000000)
+                records.push_back(sim.lastRecord());
         }
-        if (trace) trace->finish();
-        if (spikes) spikes->finish();
+        if (trace)
+            trace->finish();
+        if (spikes)
+            spikes->finish();
 
         if (!p.isSet(QStringLiteral("quiet"))) {
             const BehaviourReport rep = classifyBehaviour(records, sim.world());
             const Pose& end = sim.robot().pose();
             out(QStringLiteral("steps %1  simulated %2 s  spikes %3  collision steps %4")
-                    .arg(steps).arg(sim.timeS(), 0, 'f', 2).arg(spikeCount).arg(sim.totalCollisionSteps()));
+                    .arg(steps)
+                    .arg(sim.timeS(), 0, 'f', 2)
+                    .arg(spikeCount)
+                    .arg(sim.totalCollisionSteps()));
             out(QStringLiteral("travelled %1 m  final pose x=%2 m y=%3 m theta=%4 deg")
-                    .arg(rep.measures.pathLengthM, 0, 'f', 3).arg(end.x, 0, 'f', 3).arg(end.y, 0, 'f', 3)
+                    .arg(rep.measures.pathLengthM, 0, 'f', 3)
+                    .arg(end.x, 0, 'f', 3)
+                    .arg(end.y, 0, 'f', 3)
                     .arg(end.theta * 180.0 / M_PI, 0, 'f', 1));
             out(QStringLiteral("behaviour %1 (%2)").arg(toString(rep.behaviour), rep.reason));
         }

@@ -1,9 +1,9 @@
 // arbib: the headless command line of ARBIB Workbench.
 #include <QApplication>
 #include <QCoreApplication>
+#include <QLocale>
 #include <cstring>
 #include <memory>
-#include <QLocale>
 
 #include "cli/CliSupport.h"
 #include "cli/Commands.h"
@@ -37,7 +37,8 @@ int main(int argc, char** argv) {
     QLocale::setDefault(QLocale::c());
     QStringList args = QCoreApplication::arguments();
     args.removeFirst();
-    if (args.isEmpty() || args.first() == QLatin1String("--help") || args.first() == QLatin1String("-h")) {
+    if (args.isEmpty() || args.first() == QLatin1String("--help") ||
+        args.first() == QLatin1String("-h")) {
         std::fputs(kUsage, args.isEmpty() ? stderr : stdout);
         return args.isEmpty() ? arbib::cli::kExitBadInput : arbib::cli::kExitOk;
     }
@@ -47,12 +48,18 @@ int main(int argc, char** argv) {
     }
     const QString command = args.takeFirst();
     using namespace arbib::cli;
-    if (command == QLatin1String("run")) return runCommand(args);
-    if (command == QLatin1String("classify")) return classifyCommand(args);
-    if (command == QLatin1String("evolve")) return evolveCommand(args);
-    if (command == QLatin1String("reproduce")) return reproduceCommand(args);
-    if (command == QLatin1String("bench")) return benchCommand(args);
-    if (command == QLatin1String("emulate")) return emulateCommand(args);
+    if (command == QLatin1String("run"))
+        return runCommand(args);
+    if (command == QLatin1String("classify"))
+        return classifyCommand(args);
+    if (command == QLatin1String("evolve"))
+        return evolveCommand(args);
+    if (command == QLatin1String("reproduce"))
+        return reproduceCommand(args);
+    if (command == QLatin1String("bench"))
+        return benchCommand(args);
+    if (command == QLatin1String("emulate"))
+        return emulateCommand(args);
     err(QStringLiteral("arbib: unknown command '%1'").arg(command));
     std::fputs(kUsage, stderr);
     return kExitBadInput;

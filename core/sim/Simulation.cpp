@@ -46,7 +46,8 @@ void Simulation::step() {
     rec.speeds.left = controller_.leftCommand() * params_.maxWheelSpeed;
     rec.speeds.right = controller_.rightCommand() * params_.maxWheelSpeed;
     rec.collisions = robot_.move(rec.speeds, params_.controlPeriodS, rng_);
-    if (rec.collisions > 0) ++collisionSteps_;
+    if (rec.collisions > 0)
+        ++collisionSteps_;
     last_ = rec;
     ++steps_;
 }

@@ -26,9 +26,9 @@ namespace arbib {
 struct SimulationParams {
     double controlPeriodS = 0.030;  ///< T, seconds per control step
     int neuronSubsteps = 3;         ///< neuron integration steps per control step (h = T / n)
-    double maxWheelSpeed = 0.08;    ///< m/s at a motor command of 1 (10 Khepera units, Michel's clip)
+    double maxWheelSpeed = 0.08;  ///< m/s at a motor command of 1 (10 Khepera units, Michel's clip)
     KheperaParams robot;
-    std::uint64_t seed = 1;         ///< seeds the one generator for all sensor and motor noise
+    std::uint64_t seed = 1;  ///< seeds the one generator for all sensor and motor noise
     double stepMs() const { return controlPeriodS * 1000.0 / neuronSubsteps; }
 };
 
