@@ -81,9 +81,8 @@ MainWindow::MainWindow(const World& world, const Network& network, QWidget* pare
             documentNetworkChanged();
     });
     connect(netDoc_, &NetworkDocument::modifiedChanged, this, &MainWindow::updateTitle);
-    connect(netDoc_, &NetworkDocument::filePathChanged, this, [this](const QString& path) {
-        setNetworkSourceName(QFileInfo(path).fileName());
-    });
+    connect(netDoc_, &NetworkDocument::filePathChanged, this,
+            [this](const QString& path) { setNetworkSourceName(QFileInfo(path).fileName()); });
     connect(netEditor_, &NetworkEditor::fileUsed, this,
             [this](const QString& path) { addRecent(kRecentNetworks, path); });
     // The stack last changed is the one Edit > Undo works on.
@@ -113,7 +112,12 @@ MainWindow::MainWindow(const World& world, const Network& network, QWidget* pare
     netEditor_->fitDiagram();
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() {
+    // The documents' undo stacks are destroyed with the child widgets, after this destructor;
+    // their last signals must not reach the members already gone.
+    disconnect(netDoc_->undoStack(), nullptr, this, nullptr);
+    disconnect(worldDoc_->undoStack(), nullptr, this, nullptr);
+}
 
 void MainWindow::createActions() {
     QStyle* st = style();
@@ -142,8 +146,9 @@ void MainWindow::createActions() {
     openWorldAction_ =
         new QAction(st->standardIcon(QStyle::SP_DirOpenIcon), tr("Open &World..."), this);
     openWorldAction_->setShortcut(Qt::CTRL | Qt::SHIFT | Qt::Key_O);
-    openWorldAction_->setToolTip(tr("Open an ARBIB world (.json) or import a Khepera Simulator "
-                                    "world (.world)"));
+    openWorldAction_->setToolTip(
+        tr("Open an ARBIB world (.json) or import a Khepera Simulator "
+           "world (.world)"));
     connect(openWorldAction_, &QAction::triggered, this, &MainWindow::chooseWorldFile);
 
     auto* quit = new QAction(tr("&Quit"), this);
@@ -221,10 +226,11 @@ void MainWindow::createLanguageMenu(QMenu* view) {
     QMenu* language = view->addMenu(tr("&Language"));
     auto* group = new QActionGroup(this);
     const QString current = QSettings().value(QStringLiteral("language")).toString();
-    const std::pair<QString, QString> choices[] = {{QString(), tr("System Default")},
-                                                   {QStringLiteral("en"), QStringLiteral("English")},
-                                                   {QStringLiteral("fr"), QStringLiteral("Français")},
-                                                   {QStringLiteral("de"), QStringLiteral("Deutsch")}};
+    const std::pair<QString, QString> choices[] = {
+        {QString(), tr("System Default")},
+        {QStringLiteral("en"), QStringLiteral("English")},
+        {QStringLiteral("fr"), QStringLiteral("Français")},
+        {QStringLiteral("de"), QStringLiteral("Deutsch")}};
     for (const auto& [code, name] : choices) {
         QAction* a = language->addAction(name);
         a->setCheckable(true);
@@ -416,8 +422,8 @@ bool MainWindow::saveWorld() {
 }
 
 bool MainWindow::saveWorldAs() {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Save World"), worldName_ + QStringLiteral(".json"),
-                                                      tr("ARBIB worlds (*.json)"));
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Save World"), worldName_ + QStringLiteral(".json"), tr("ARBIB worlds (*.json)"));
     if (path.isEmpty())
         return false;
     worldDoc_->setFilePath(path);
@@ -602,10 +608,10 @@ void MainWindow::saveSettings() const {
 
 void MainWindow::closeEvent(QCloseEvent* event) {
     if (netDoc_->isModified()) {
-        const auto answer = QMessageBox::question(
-            this, tr("Unsaved network"),
-            tr("The network has unsaved changes. Save them before quitting?"),
-            QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+        const auto answer =
+            QMessageBox::question(this, tr("Unsaved network"),
+                                  tr("The network has unsaved changes. Save them before quitting?"),
+                                  QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
         if (answer == QMessageBox::Cancel || (answer == QMessageBox::Save && !netEditor_->save())) {
             event->ignore();
             return;

@@ -66,6 +66,10 @@ Neuron prototype(NeuronKind kind) {
 
 }  // namespace
 
+NetworkEditor::~NetworkEditor() {
+    disconnect(scene_, nullptr, this, nullptr);
+}
+
 NetworkEditor::NetworkEditor(NetworkDocument* doc, QWidget* parent)
     : QWidget(parent),
       doc_(doc),
@@ -265,9 +269,9 @@ bool NetworkEditor::saveAs() {
 
 void NetworkEditor::exportDiagram() {
     QString selected;
-    const QString path = QFileDialog::getSaveFileName(
-        this, tr("Export Diagram"), QStringLiteral("network.svg"),
-        tr("SVG pictures (*.svg);;PNG pictures (*.png)"), &selected);
+    const QString path =
+        QFileDialog::getSaveFileName(this, tr("Export Diagram"), QStringLiteral("network.svg"),
+                                     tr("SVG pictures (*.svg);;PNG pictures (*.png)"), &selected);
     if (path.isEmpty())
         return;
     QString error;

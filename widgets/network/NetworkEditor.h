@@ -22,6 +22,9 @@ class NetworkEditor : public QWidget {
     Q_OBJECT
 public:
     explicit NetworkEditor(NetworkDocument* doc, QWidget* parent = nullptr);
+    /// Disconnects the scene first: destroying it clears its selection, which must not reach
+    /// this half-destroyed editor.
+    ~NetworkEditor() override;
 
     DiagramScene* scene() const { return scene_; }
     QGraphicsView* view() const { return view_; }
