@@ -16,6 +16,14 @@ VirtualKhepera::VirtualKhepera(const World& world, const VirtualKheperaParams& p
     robot_->setPose(world.robotStart);
 }
 
+VirtualKhepera::VirtualKhepera(std::shared_ptr<const KheperaWorldModel> world,
+                               const VirtualKheperaParams& params)
+    : robot_(std::make_unique<KheperaSim>(world, params.robot)),
+      params_(params),
+      rng_(params.seed) {
+    robot_->setPose(worldOf(*world).robotStart);
+}
+
 VirtualKhepera::~VirtualKhepera() = default;
 
 void VirtualKhepera::setPose(const Pose& pose) {

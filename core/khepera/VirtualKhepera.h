@@ -44,6 +44,10 @@ public:
     static constexpr int kPositionModeSpeed = 20;  ///< D units used to reach a C target
 
     VirtualKhepera(const World& world, const VirtualKheperaParams& params = {});
+    /// The same on a world already compiled for the robot (compileKheperaWorld), so that many
+    /// virtual robots share one world model.
+    VirtualKhepera(std::shared_ptr<const KheperaWorldModel> world,
+                   const VirtualKheperaParams& params = {});
     ~VirtualKhepera();
 
     /// Answers one command line (without its line end); the reply ends CR LF.
