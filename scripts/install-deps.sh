@@ -7,6 +7,7 @@ packages=(
   qt6-base-dev qt6-serialport-dev qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools
   qt6-svg-dev libgl-dev
   libeigen3-dev libbox2d-dev libqcustomplot-dev
+  clang libclang-rt-14-dev
   xvfb xauth fonts-dejavu-core socat
   python3-brian
 )

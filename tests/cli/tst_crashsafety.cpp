@@ -65,6 +65,22 @@ QMap<QString, QByteArray> snapshot(const QString& dir) {
     }
     return files;
 }
+/// A tmpfs of `kib` KiB mounted at `path` (needs root, as in CI); unmounted when it goes.
+struct TinyDisk {
+    QString path;
+    bool mounted = false;
+    TinyDisk(const QString& where, qint64 kib) : path(where) {
+        QDir().mkpath(path);
+        mounted = QProcess::execute(
+                      QStringLiteral("mount"),
+                      {QStringLiteral("-t"), QStringLiteral("tmpfs"), QStringLiteral("-o"),
+                       QStringLiteral("size=%1k").arg(kib), QStringLiteral("tmpfs"), path}) == 0;
+    }
+    ~TinyDisk() {
+        if (mounted)
+            QProcess::execute(QStringLiteral("umount"), {path});
+    }
+};
 }  // namespace
 
 class TestCrashSafety : public QObject {
@@ -183,17 +199,10 @@ private slots:
 
     void fullDiskIsReportedAndLosesNothing() {
         // A 64 KiB file system (tmpfs; needs root, as in CI) holding an earlier, small result.
-        const QString mnt = tmp_.filePath(QStringLiteral("tiny"));
-        QVERIFY(QDir().mkpath(mnt));
-        if (QProcess::execute(QStringLiteral("mount"),
-                              {QStringLiteral("-t"), QStringLiteral("tmpfs"), QStringLiteral("-o"),
-                               QStringLiteral("size=64k"), QStringLiteral("tmpfs"), mnt}) != 0) {
+        const TinyDisk disk(tmp_.filePath(QStringLiteral("tiny")), 64);
+        if (!disk.mounted)
             QSKIP("cannot mount a small tmpfs here (not root?)");
-        }
-        struct Unmount {
-            QString path;
-            ~Unmount() { QProcess::execute(QStringLiteral("umount"), {path}); }
-        } unmount{mnt};
+        const QString& mnt = disk.path;
         const QString trace = mnt + QStringLiteral("/trace.csv");
         QString err;
         QCOMPARE(runToEnd({QStringLiteral("run"), QStringLiteral("--network"),
@@ -220,6 +229,47 @@ private slots:
         // Nothing half-written is left beside it.
         QCOMPARE(QDir(mnt).entryList(QDir::Files | QDir::Hidden),
                  QStringList{QStringLiteral("trace.csv")});
+    }
+
+    void fullDiskDuringEvolutionLosesNoGeneration() {
+        // An evolution whose disk fills up half way: a clear error naming the file, exit 2, and
+        // what is on the disk is a consistent job that, moved to a roomier disk and resumed,
+        // ends exactly as the uninterrupted reference.
+        const QString reference = tmp_.filePath(QStringLiteral("reference"));
+        qint64 total = 0;
+        QDirIterator files(reference, QDir::Files, QDirIterator::Subdirectories);
+        while (files.hasNext()) total += QFileInfo(files.next()).size();
+        QVERIFY(total > 64 * 1024);
+        const TinyDisk disk(tmp_.filePath(QStringLiteral("half")), total / 2 / 1024);
+        if (!disk.mounted)
+            QSKIP("cannot mount a small tmpfs here (not root?)");
+        const QString& mnt = disk.path;
+        const QString out = mnt + QStringLiteral("/job");
+        QString err;
+        const int rc = runToEnd(evolveArgs(config_, out), &err);
+        QVERIFY2(rc == 2, qPrintable(QStringLiteral("exit %1: %2").arg(rc).arg(err)));
+        QVERIFY2(err.contains(out), qPrintable(err));
+        QVERIFY2(!err.contains(QStringLiteral("internal error")), qPrintable(err));
+
+        const QString moved = tmp_.filePath(QStringLiteral("moved-after-full-disk"));
+        QVERIFY(QDir().mkpath(moved));
+        QDirIterator it(out, QDir::Files | QDir::Hidden, QDirIterator::Subdirectories);
+        int copied = 0;
+        while (it.hasNext()) {
+            const QString from = it.next();
+            const QString to = moved + QLatin1Char('/') + QDir(out).relativeFilePath(from);
+            QVERIFY(QDir().mkpath(QFileInfo(to).path()));
+            QVERIFY(QFile::copy(from, to));
+            ++copied;
+        }
+        QVERIFY(copied >= 2);
+        QCOMPARE(runToEnd(evolveArgs(config_, moved) << QStringLiteral("--resume"), &err), 0);
+        const QMap<QString, QByteArray> expected = snapshot(reference);
+        const QMap<QString, QByteArray> got = snapshot(moved);
+        QCOMPARE(got.keys(), expected.keys());
+        for (auto e = expected.begin(); e != expected.end(); ++e) {
+            QVERIFY2(got.value(e.key()) == e.value(), qPrintable(e.key()));
+        }
     }
 };
 
