@@ -8,7 +8,8 @@
 #          Figure 2 network for MINUTES; the run's trace is kept in OUT/trace.csv.
 #        scripts/soak.sh workbench MINUTES OUT [BUILD_DIR]
 #          the workbench (offscreen) running an evolution (`--evolve`) of the paper's size with
-#          one worker thread, stopped after MINUTES; checkpoints land in OUT/evolution.
+#          one worker thread and GENERATIONS (1000) generations per run, stopped after MINUTES;
+#          checkpoints land in OUT/evolution.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mode=${1:?robot or workbench}
@@ -39,7 +40,8 @@ case $mode in
     names=(emulate run)
     ;;
   workbench)
-    "$arbib" evolve --print-config > "$out/config.json"
+    # A job longer than the soak (GENERATIONS per run, default 1000), so it runs all along.
+    "$arbib" evolve --print-config --generations "${GENERATIONS:-1000}" > "$out/config.json"
     QT_QPA_PLATFORM=offscreen "$workbench" --evolve "$out/config.json" \
       --out "$out/evolution" --threads 1 > "$out/workbench.log" 2>&1 &
     pids+=($!)
@@ -60,11 +62,13 @@ while :; do
   done
   echo "$row" >> "$out/rss.csv"
   [ "$alive" -eq "${#pids[@]}" ] || { echo "soak.sh: a process ended early (see $out/*.log)"; break; }
-  [ "$now" -ge "$seconds" ] && break
+  # The last sample is taken before the run's own end (robot mode stops by itself at MINUTES).
+  [ $((now + sample)) -ge "$seconds" ] && break
   sleep "$sample"
 done
 if [ "$mode" = robot ]; then
   wait "${pids[1]}" || echo "soak.sh: arbib run exited with $?"
+  tail -n 2 "$out/run.log"
 fi
 awk -F, -v warm="$warmup" -v names="${names[*]}" '
   NR == 1 { next }

@@ -3,6 +3,8 @@
 // running while it works (latency probe); the files are those of `arbib evolve`.
 #include <QDir>
 #include <QElapsedTimer>
+#include <QListWidget>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
@@ -115,8 +117,8 @@ void TestEvolutionWorker::destroyedWhileRunning() {
     {
         EvolutionController c;
         QSignalSpy generations(&c, &EvolutionController::generationDone);
-        QVERIFY(c.start(smallConfig(500), builtinWorld(QStringLiteral("arena")), dir.path(), 2,
-                        false));
+        QVERIFY(
+            c.start(smallConfig(500), builtinWorld(QStringLiteral("arena")), dir.path(), 2, false));
         QTRY_VERIFY_WITH_TIMEOUT(generations.count() >= 1, 30000);
         clock.start();
     }  // cancels and joins
@@ -134,6 +136,20 @@ void TestEvolutionWorker::panelChartsEachGeneration() {
     QTRY_COMPARE_WITH_TIMEOUT(ended.count(), 1, 60000);
     QCOMPARE(panel.chartedGenerations(), 3);
     QCOMPARE(watched.count(), 3);
+
+    // Any generation's best loads into the editor: the one that was watched live, read back
+    // from the job's best-gen file.
+    QSignalSpy loaded(&panel, &EvolutionPanel::loadIntoEditor);
+    auto* list = panel.findChild<QListWidget*>(QStringLiteral("generationsList"));
+    auto* load = panel.findChild<QPushButton*>(QStringLiteral("loadBestButton"));
+    QVERIFY(list && load);
+    QCOMPARE(list->count(), 3);
+    list->setCurrentRow(1);
+    QVERIFY(load->isEnabled());
+    load->click();
+    QCOMPARE(loaded.count(), 1);
+    QVERIFY(loaded.at(0).at(1).toString().endsWith(QStringLiteral("best-gen-001.json")));
+    QVERIFY(loaded.at(0).at(0).value<Network>() == watched.at(1).at(0).value<Network>());
 }
 
 QTEST_MAIN(TestEvolutionWorker)

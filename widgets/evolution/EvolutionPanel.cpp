@@ -1,5 +1,6 @@
 #include "evolution/EvolutionPanel.h"
 
+#include <qcustomplot.h>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDateTime>
@@ -22,7 +23,6 @@
 #include <QTableWidget>
 #include <QThread>
 #include <QVBoxLayout>
-#include <qcustomplot.h>
 
 #include "network/NetworkJson.h"
 #include "util/InputError.h"
@@ -35,7 +35,8 @@ QString coefficientMeaning(int k) {
     if (k < 8)
         return QCoreApplication::translate("arbib::EvolutionPanel", "IR sensor %1 sum").arg(k);
     if (k < 16)
-        return QCoreApplication::translate("arbib::EvolutionPanel", "light sensor %1 sum").arg(k - 8);
+        return QCoreApplication::translate("arbib::EvolutionPanel", "light sensor %1 sum")
+            .arg(k - 8);
     static const char* const motors[4] = {
         QT_TRANSLATE_NOOP("arbib::EvolutionPanel", "left forward spikes"),
         QT_TRANSLATE_NOOP("arbib::EvolutionPanel", "left reverse spikes"),
@@ -132,8 +133,8 @@ QWidget* EvolutionPanel::buildForm() {
     auto* browse = new QPushButton(tr("…"));
     browse->setMaximumWidth(32);
     connect(browse, &QPushButton::clicked, this, [this] {
-        const QString dir = QFileDialog::getExistingDirectory(this, tr("Output Directory"),
-                                                              outDir_->text());
+        const QString dir =
+            QFileDialog::getExistingDirectory(this, tr("Output Directory"), outDir_->text());
         if (!dir.isEmpty())
             outDir_->setText(dir);
     });
@@ -211,6 +212,7 @@ QWidget* EvolutionPanel::buildCharts() {
     generationsList_->setObjectName(QStringLiteral("generationsList"));
     lv->addWidget(generationsList_);
     load_ = new QPushButton(tr("Load Best into Editor"));
+    load_->setObjectName(QStringLiteral("loadBestButton"));
     load_->setEnabled(false);
     lv->addWidget(load_);
     split->addWidget(listBox);
@@ -244,7 +246,8 @@ EvolutionConfig EvolutionPanel::formConfig() const {
         const QTableWidgetItem* item = coefficients_->item(k, 0);
         bool ok = false;
         const double value = item ? QLocale().toDouble(item->text(), &ok) : 0.0;
-        c.evaluation.k[static_cast<std::size_t>(k)] = ok ? value : base_.evaluation.k[static_cast<std::size_t>(k)];
+        c.evaluation.k[static_cast<std::size_t>(k)] =
+            ok ? value : base_.evaluation.k[static_cast<std::size_t>(k)];
     }
     return c;
 }
@@ -258,8 +261,9 @@ void EvolutionPanel::setFormConfig(const EvolutionConfig& c) {
     steps_->setValue(c.evaluation.steps);
     world_->setCurrentText(c.world);
     for (int k = 0; k < 20; ++k)
-        coefficients_->setItem(
-            k, 0, new QTableWidgetItem(QLocale().toString(c.evaluation.k[static_cast<std::size_t>(k)], 'g', 6)));
+        coefficients_->setItem(k, 0,
+                               new QTableWidgetItem(QLocale().toString(
+                                   c.evaluation.k[static_cast<std::size_t>(k)], 'g', 6)));
 }
 
 QString EvolutionPanel::outputDirectory() const {
@@ -310,8 +314,8 @@ void EvolutionPanel::stopClicked() {
 }
 
 void EvolutionPanel::resumeJobClicked() {
-    const QString dir = QFileDialog::getExistingDirectory(this, tr("Resume an Evolution Job"),
-                                                          outputDirectory());
+    const QString dir =
+        QFileDialog::getExistingDirectory(this, tr("Resume an Evolution Job"), outputDirectory());
     if (dir.isEmpty())
         return;
     QString error;
@@ -354,7 +358,7 @@ void EvolutionPanel::stateChanged(EvolutionController::State s) {
 }
 
 void EvolutionPanel::generationDone(const GenerationReport& r) {
-    reports_.push_back(r);
+    bestPaths_.push_back(r.bestPath);
     const GenerationStats& s = r.progress.stats;
     const int total = r.progress.runs * r.progress.generations;
     progress_->setRange(0, total);
@@ -369,7 +373,7 @@ void EvolutionPanel::generationDone(const GenerationReport& r) {
                          .arg(s.best, 0, 'g', 5)
                          .arg(s.mean, 0, 'g', 5)
                          .arg(s.wallTimeS, 0, 'f', 2));
-    const double x = static_cast<double>(reports_.size() - 1);
+    const double x = static_cast<double>(bestPaths_.size() - 1);
     fitness_->graph(0)->addData(x, s.best);
     fitness_->graph(1)->addData(x, s.mean);
     fitness_->graph(2)->addData(x, s.min);
@@ -393,7 +397,7 @@ void EvolutionPanel::replotCharts() {
 }
 
 void EvolutionPanel::resetCharts() {
-    reports_.clear();
+    bestPaths_.clear();
     for (QCustomPlot* p : {fitness_, size_})
         for (int i = 0; i < p->graphCount(); ++i) p->graph(i)->data()->clear();
     generationsList_->clear();
@@ -407,18 +411,18 @@ void EvolutionPanel::jobEnded(bool finished, const QString& error) {
         QMessageBox::critical(this, tr("Evolution failed"), error);
         return;
     }
-    status_->setText(finished ? tr("Finished; the files are in %1").arg(controller_.outDir())
-                              : tr("Stopped; \"Resume a Job…\" continues it from %1")
-                                    .arg(controller_.outDir()));
+    status_->setText(
+        finished ? tr("Finished; the files are in %1").arg(controller_.outDir())
+                 : tr("Stopped; \"Resume a Job…\" continues it from %1").arg(controller_.outDir()));
 }
 
 void EvolutionPanel::loadSelected() {
     const int row = generationsList_->currentRow();
-    if (row < 0 || row >= static_cast<int>(reports_.size()))
+    if (row < 0 || row >= static_cast<int>(bestPaths_.size()))
         return;
-    const GenerationReport& r = reports_[static_cast<std::size_t>(row)];
+    const QString& path = bestPaths_[static_cast<std::size_t>(row)];
     try {
-        emit loadIntoEditor(readNetworkFile(r.bestPath), r.bestPath);
+        emit loadIntoEditor(readNetworkFile(path), path);
     } catch (const InputError& e) {
         QMessageBox::critical(this, tr("Cannot open the network"), e.message());
     }

@@ -37,7 +37,7 @@ public:
     void setOutputDirectory(const QString& dir);
     int threads() const;
     /// Generations shown in the charts so far.
-    int chartedGenerations() const { return static_cast<int>(reports_.size()); }
+    int chartedGenerations() const { return static_cast<int>(bestPaths_.size()); }
     QCustomPlot* fitnessPlot() const { return fitness_; }
 
     /// A fresh default output directory under the application data location.
@@ -67,7 +67,9 @@ private:
     void replotCharts();
 
     EvolutionController controller_;
-    std::vector<GenerationReport> reports_;
+    /// The best-gen-XXX.json file of every generation shown, in list order. Only the paths: a
+    /// long job's networks stay on disk, so the panel's memory does not grow with them.
+    std::vector<QString> bestPaths_;
 
     QSpinBox* population_ = nullptr;
     QSpinBox* generations_ = nullptr;
