@@ -10,6 +10,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QSysInfo>
+#include <QTemporaryDir>
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -21,6 +22,7 @@
 #include "cli/CliSupport.h"
 #include "cli/Commands.h"
 #include "evolution/EvolutionConfig.h"
+#include "evolution/EvolutionJob.h"
 #include "evolution/EvolutionRun.h"
 #include "evolution/Fitness.h"
 #include "network/NetworkJson.h"
@@ -47,8 +49,12 @@ struct Line {
         const std::size_t n = v.size();
         return n == 0 ? 0.0 : n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
     }
-    double min() const { return rates.empty() ? 0.0 : *std::min_element(rates.begin(), rates.end()); }
-    double max() const { return rates.empty() ? 0.0 : *std::max_element(rates.begin(), rates.end()); }
+    double min() const {
+        return rates.empty() ? 0.0 : *std::min_element(rates.begin(), rates.end());
+    }
+    double max() const {
+        return rates.empty() ? 0.0 : *std::max_element(rates.begin(), rates.end());
+    }
 };
 
 double seconds(Clock::time_point a, Clock::time_point b) {
@@ -111,8 +117,8 @@ Line evaluationLine(const QString& name, const QString& what, const World& world
     double sink = 0.0;
     Line l = measure(name, QStringLiteral("evaluations/s"), what, reps, evaluations, [&] {
         for (int i = 0; i < evaluations; ++i) {
-            sink += evaluator.evaluate(nets[static_cast<std::size_t>(i) % nets.size()], starts,
-                                       seed++);
+            sink +=
+                evaluator.evaluate(nets[static_cast<std::size_t>(i) % nets.size()], starts, seed++);
         }
     });
     if (sink == 12345.678)  // keep the work observable
@@ -157,6 +163,11 @@ int benchCommand(const QStringList& args) {
             {QStringLiteral("export"),
              QStringLiteral("Write the benchmark's networks and worlds into DIR and exit."),
              QStringLiteral("DIR")},
+            {QStringLiteral("experiment"),
+             QStringLiteral("Also run the paper's whole experiment once, as arbib evolve does "
+                            "(10 runs x 100 generations x 100 individuals, 1000-step "
+                            "evaluations, 2 threads, every file written to a temporary "
+                            "directory), and report its wall time.")},
         });
         parseOrThrow(p, QStringLiteral("bench"), args);
         if (p.isSet(QStringLiteral("help"))) {
@@ -180,8 +191,8 @@ int benchCommand(const QStringList& args) {
         }
 
         const bool quick = p.isSet(QStringLiteral("quick"));
-        const int reps = static_cast<int>(intOption(p, QStringLiteral("repetitions"), 1, 1000,
-                                                    quick ? 3 : 5));
+        const int reps =
+            static_cast<int>(intOption(p, QStringLiteral("repetitions"), 1, 1000, quick ? 3 : 5));
         const int steps = quick ? 50000 : 300000;
         const bool json = p.isSet(QStringLiteral("json"));
         auto progress = [&](const QString& s) {
@@ -221,7 +232,8 @@ int benchCommand(const QStringList& args) {
         const EvaluationParams eDefault;
         lines.push_back(evaluationLine(
             QStringLiteral("evaluations_default"),
-            QStringLiteral("NetworkEvaluator, default evaluation (%1 trial(s) of %2 steps), 1 thread")
+            QStringLiteral(
+                "NetworkEvaluator, default evaluation (%1 trial(s) of %2 steps), 1 thread")
                 .arg(eDefault.trials)
                 .arg(eDefault.steps),
             arena, nets, eDefault, reps,
@@ -251,7 +263,8 @@ int benchCommand(const QStringList& args) {
             evo.push_back(l);
         }
         {
-            Line l{QStringLiteral("evolution_default_2t"), QStringLiteral("evaluations/s"),
+            Line l{QStringLiteral("evolution_default_2t"),
+                   QStringLiteral("evaluations/s"),
                    QStringLiteral("EvolutionRun, default config (%1 trial(s) of %2 steps), "
                                   "generations 0-%3, 2 threads")
                        .arg(defaults.evaluation.trials)
@@ -265,10 +278,27 @@ int benchCommand(const QStringList& args) {
         lines.insert(lines.end(), evo.begin(), evo.end());
         const double paperEvaluations = 10.0 * 100.0 * 100.0;
         const double paperS = paperEvaluations / evo[1].median();
-        const double defaultEvaluations = static_cast<double>(defaults.runs) *
-                                          defaults.generations * defaults.populationSize;
+        const double defaultEvaluations =
+            static_cast<double>(defaults.runs) * defaults.generations * defaults.populationSize;
         const double defaultS = defaultEvaluations / evo[2].median();
         const double scaling = evo[1].median() / std::max(1e-9, evo[0].median());
+
+        // The honest figure: the real job (breeding, evaluation, statistics, best networks and
+        // checkpoints written after every generation), not a scaled estimate.
+        double wholeS = -1.0;
+        if (p.isSet(QStringLiteral("experiment"))) {
+            progress(QStringLiteral("the whole paper experiment (2 threads)"));
+            QTemporaryDir dir;
+            if (!dir.isValid())
+                throw InputError(dir.path(), QStringLiteral("cannot create a temporary directory"));
+            EvolutionConfig whole = paper;
+            whole.runs = 10;
+            whole.generations = 100;
+            whole.populationSize = 100;
+            const auto t0 = Clock::now();
+            runEvolutionJob(whole, arena, {dir.path(), 2, false, false});
+            wholeS = seconds(t0, Clock::now());
+        }
         const double rssMb = peakRssMb();
 
         if (json) {
@@ -294,8 +324,11 @@ int benchCommand(const QStringList& args) {
             root.insert(QStringLiteral("results"), rows);
             root.insert(QStringLiteral("paper_experiment_1000_steps_2t_s"), paperS);
             root.insert(QStringLiteral("default_experiment_2t_s"), defaultS);
-            root.insert(QStringLiteral("experiment_estimate"),
-                        QStringLiteral("scaled from generations 0-%1 of one run").arg(generations - 1));
+            root.insert(
+                QStringLiteral("experiment_estimate"),
+                QStringLiteral("scaled from generations 0-%1 of one run").arg(generations - 1));
+            if (wholeS >= 0.0)
+                root.insert(QStringLiteral("paper_experiment_whole_1000_steps_2t_s"), wholeS);
             root.insert(QStringLiteral("thread_scaling_2_vs_1"), scaling);
             root.insert(QStringLiteral("peak_rss_mb"), rssMb);
             out(QString::fromUtf8(QJsonDocument(root).toJson(QJsonDocument::Indented)).trimmed());
@@ -329,7 +362,13 @@ int benchCommand(const QStringList& args) {
                 .arg(defaults.evaluation.trials)
                 .arg(defaults.evaluation.steps)
                 .arg(defaultS, 0, 'f', 1));
-        out(QStringLiteral("thread scaling (evolution, 2 vs 1 threads): %1x").arg(scaling, 0, 'f', 2));
+        if (wholeS >= 0.0) {
+            out(QStringLiteral("paper experiment, 10 x 100 x 100 evaluations of 1000 steps, 2 "
+                               "threads, measured whole with every file: %1 s")
+                    .arg(wholeS, 0, 'f', 1));
+        }
+        out(QStringLiteral("thread scaling (evolution, 2 vs 1 threads): %1x")
+                .arg(scaling, 0, 'f', 2));
         out(QStringLiteral("peak memory (ru_maxrss of this process, after the evolutions): %1 MB")
                 .arg(rssMb, 0, 'f', 1));
         return kExitOk;

@@ -5,6 +5,7 @@
 #include <QFileInfo>
 #include <QLocale>
 #include <QStringList>
+#include <future>
 #include <memory>
 
 #include "network/NetworkJson.h"
@@ -30,23 +31,12 @@ QString statsPreamble(const EvolutionConfig& config, int run) {
         .arg(configHashString(config), evolutionProgramVersion(), statsCsvHeader());
 }
 
-void appendLine(const QString& path, const QString& line) {
-    QFile f(path);
-    if (!f.open(QIODevice::WriteOnly | QIODevice::Append)) {
-        throw InputError(path, QStringLiteral("cannot append: %1").arg(f.errorString()));
-    }
-    const QByteArray bytes = (line + QLatin1Char('\n')).toUtf8();
-    if (f.write(bytes) != bytes.size() || !f.flush()) {
-        throw InputError(path, QStringLiteral("write failed: %1").arg(f.errorString()));
-    }
-}
-
 /// Keeps the preamble and the rows of generations 0..lastGeneration (rows written after the
-/// checkpoint by an interrupted job are dropped).
-void truncateStats(const QString& path, int lastGeneration, const QString& preamble) {
+/// checkpoint by an interrupted job are dropped); returns what it wrote.
+QByteArray truncateStats(const QString& path, int lastGeneration, const QString& preamble) {
     if (!QFileInfo::exists(path)) {
         writeFileAtomically(path, preamble.toUtf8());
-        return;
+        return preamble.toUtf8();
     }
     const QStringList lines = QString::fromUtf8(readWholeFile(path)).split(QLatin1Char('\n'));
     QString kept;
@@ -60,6 +50,7 @@ void truncateStats(const QString& path, int lastGeneration, const QString& pream
         kept += line + QLatin1Char('\n');
     }
     writeFileAtomically(path, kept.toUtf8());
+    return kept.toUtf8();
 }
 
 /// Removes what an earlier job wrote into `dir` (run directories and config.json only).
@@ -146,6 +137,9 @@ JobOutcome runEvolutionJob(const EvolutionConfig& config, const World& world,
         const QString checkpointPath = QDir(runDir).filePath(QStringLiteral("checkpoint.json"));
         const QString preamble = statsPreamble(config, r);
         std::unique_ptr<EvolutionRun> run;
+        // The whole statistics file, rewritten atomically after every generation (an append
+        // cut short by a full disk would leave half a row).
+        QByteArray stats;
         if (options.resume && QFileInfo::exists(checkpointPath)) {
             const EvolutionCheckpoint cp =
                 parseCheckpoint(readWholeFile(checkpointPath, 1ll << 30), checkpointPath);
@@ -157,29 +151,51 @@ JobOutcome runEvolutionJob(const EvolutionConfig& config, const World& world,
                                      .arg(configHashString(cp.config)));
             }
             run = std::make_unique<EvolutionRun>(cp, world);
-            truncateStats(statsPath, cp.generation, preamble);
+            stats = truncateStats(statsPath, cp.generation, preamble);
         } else {
             run = std::make_unique<EvolutionRun>(config, world, r);
-            writeFileAtomically(statsPath, preamble.toUtf8());
+            stats = preamble.toUtf8();
+            writeFileAtomically(statsPath, stats);
         }
         run->setThreads(options.threads);
         run->setCancelFlag(cancel);
-        while (!run->finished()) {
-            if (!run->runGeneration())
-                return JobOutcome::Cancelled;
-            const GenerationStats& s = run->lastStats();
-            appendLine(statsPath, statsCsvRow(s));
-            writeNetworkFile(
-                QDir(runDir).filePath(
-                    QStringLiteral("best-gen-%1.json").arg(s.generation, 3, 10, QLatin1Char('0'))),
-                run->best());
-            writeFileAtomically(checkpointPath, checkpointToJson(run->checkpoint()));
+        // The files of a generation are written on a background thread while the next one is
+        // bred and evaluated (serialising 100 networks and two fsyncs would otherwise leave the
+        // evaluation threads idle). One generation's files at a time, in the same order as
+        // before; a generation is reported once its files are complete, and a cancellation
+        // seen then discards the generation evaluated meanwhile, so the job stops with the
+        // files of the generation reported last, as when everything ran in turn.
+        std::future<void> writing;
+        EvolutionProgress written;
+        auto settle = [&]() {
+            if (!writing.valid())
+                return;
+            writing.get();  // rethrows a failed write
             if (progress)
-                progress({r, config.runs, config.generations, s});
-            if (cancel != nullptr && cancel->load() && !run->finished()) {
+                progress(written);
+        };
+        while (!run->finished()) {
+            if (!run->runGeneration()) {
+                settle();
                 return JobOutcome::Cancelled;
             }
+            settle();
+            if (cancel != nullptr && cancel->load())
+                return JobOutcome::Cancelled;
+            const GenerationStats& s = run->lastStats();
+            const QString bestPath = QDir(runDir).filePath(
+                QStringLiteral("best-gen-%1.json").arg(s.generation, 3, 10, QLatin1Char('0')));
+            stats += (statsCsvRow(s) + QLatin1Char('\n')).toUtf8();
+            writing = std::async(std::launch::async,
+                                 [statsPath, stats, bestPath, best = run->best(), checkpointPath,
+                                  cp = run->checkpoint()]() {
+                                     writeFileAtomically(statsPath, stats);
+                                     writeNetworkFile(bestPath, best);
+                                     writeFileAtomically(checkpointPath, checkpointToJson(cp));
+                                 });
+            written = {r, config.runs, config.generations, s};
         }
+        settle();
     }
     return JobOutcome::Finished;
 }

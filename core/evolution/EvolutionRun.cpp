@@ -2,13 +2,17 @@
 
 #include <QJsonArray>
 #include <QJsonDocument>
+#include <QLocale>
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <exception>
 #include <mutex>
 #include <numeric>
 #include <thread>
+#include <unordered_map>
 
 #include "evolution/Fitness.h"
 #include "evolution/GenomeOperators.h"
@@ -85,25 +89,36 @@ double structuralDiversity(const std::vector<Network>& population) {
     const std::size_t n = population.size();
     if (n < 2)
         return 0.0;
+    // Each structure as a bit set over the population's distinct tokens: |A and B| is then a
+    // popcount instead of a merge, with exactly the counts (and so the sum) of the merge.
     std::vector<std::vector<std::uint64_t>> tokens;
     tokens.reserve(n);
-    for (const Network& net : population) tokens.push_back(structureTokens(net));
+    std::vector<std::uint64_t> all;
+    for (const Network& net : population) {
+        tokens.push_back(structureTokens(net));
+        all.insert(all.end(), tokens.back().begin(), tokens.back().end());
+    }
+    std::sort(all.begin(), all.end());
+    all.erase(std::unique(all.begin(), all.end()), all.end());
+    const std::size_t words = (all.size() + 63) / 64;
+    std::vector<std::uint64_t> bits(n * words, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+        std::uint64_t* row = &bits[i * words];
+        for (std::uint64_t t : tokens[i]) {
+            const auto k =
+                static_cast<std::size_t>(std::lower_bound(all.begin(), all.end(), t) - all.begin());
+            row[k / 64] |= std::uint64_t{1} << (k % 64);
+        }
+    }
     double sum = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
+        const std::uint64_t* a = &bits[i * words];
         for (std::size_t j = i + 1; j < n; ++j) {
-            const auto& a = tokens[i];
-            const auto& b = tokens[j];
+            const std::uint64_t* b = &bits[j * words];
             std::size_t common = 0;
-            for (std::size_t x = 0, y = 0; x < a.size() && y < b.size();) {
-                if (a[x] < b[y]) {
-                    ++x;
-                } else if (b[y] < a[x]) {
-                    ++y;
-                } else {
-                    ++common, ++x, ++y;
-                }
-            }
-            const std::size_t united = a.size() + b.size() - common;
+            for (std::size_t w = 0; w < words; ++w)
+                common += static_cast<std::size_t>(__builtin_popcountll(a[w] & b[w]));
+            const std::size_t united = tokens[i].size() + tokens[j].size() - common;
             if (united > 0)
                 sum += 1.0 - static_cast<double>(common) / static_cast<double>(united);
         }
@@ -204,7 +219,9 @@ std::vector<Network> EvolutionRun::nextPopulation() {
 bool EvolutionRun::evaluate(const std::vector<Network>& pop, int generation,
                             std::vector<double>& scores) {
     const std::vector<Pose> starts = startPosesFor(world_, config_.evaluation, rng_);
-    const NetworkEvaluator evaluator(world_, config_.evaluation);  // world compiled once
+    if (!evaluator_)  // the world is compiled once per run, not per generation
+        evaluator_ = std::make_shared<const NetworkEvaluator>(world_, config_.evaluation);
+    const NetworkEvaluator& evaluator = *evaluator_;
     scores.assign(pop.size(), 0.0);
     std::atomic<std::size_t> next{0};
     std::atomic<bool> stopped{false};
@@ -299,17 +316,228 @@ EvolutionCheckpoint EvolutionRun::checkpoint() const {
     return cp;
 }
 
-QByteArray checkpointToJson(const EvolutionCheckpoint& cp) {
-    QJsonArray pop;
-    for (std::size_t i = 0; i < cp.population.size(); ++i) {
-        QJsonObject ind;
-        ind.insert(QStringLiteral("score"), i < cp.scores.size() ? cp.scores[i] : 0.0);
-        ind.insert(QStringLiteral("network"),
-                   QJsonDocument::fromJson(networkToJson(cp.population[i])).object());
-        pop.append(ind);
+namespace {
+
+/// Qt's compact form of an indented JSON document: the same tokens without the whitespace
+/// between them (QJsonDocument escapes every control character inside strings).
+QByteArray compactJson(const QByteArray& indented) {
+    QByteArray out(indented.size(), Qt::Uninitialized);
+    char* o = out.data();
+    const char* p = indented.constData();
+    const char* end = p + indented.size();
+    bool inString = false;
+    for (; p != end; ++p) {
+        const char ch = *p;
+        if (inString) {
+            *o++ = ch;
+            if (ch == '\\' && p + 1 != end) {
+                *o++ = *++p;
+            } else if (ch == '"') {
+                inString = false;
+            }
+        } else if (ch == '"') {
+            inString = true;
+            *o++ = ch;
+        } else if (ch != ' ' && ch != '\n' && ch != '\r' && ch != '\t') {
+            *o++ = ch;
+        }
     }
+    out.truncate(static_cast<qsizetype>(o - out.constData()));
+    return out;
+}
+
+/// A network as compactJson(networkToJson(net)) gives it, byte for byte, without building a
+/// QJsonObject (which made checkpoints cost a third of an evolution's CPU time). It writes the
+/// keys of networkToJson() in QJsonObject's (sorted) order and every value as QJsonDocument
+/// writes it: integers in decimal, doubles through QJsonValue's own formatting (directly for
+/// non-integral finite values, which QJsonDocument always writes as
+/// QByteArray::number(d, 'g', QLocale::FloatingPointShortest); integral ones, which QJsonValue
+/// may store as integers, through QJsonDocument itself, cached). Networks with labels,
+/// diagram positions or synapse-on-synapse connections (never made by evolution) and any
+/// network after a mismatch take networkToJson() itself; the first network written is always
+/// checked against it (tests/core/perf/tst_fastpath.cpp compares many more).
+class CompactNetworkWriter {
+public:
+    CompactNetworkWriter() {
+        for (NeuronKind k :
+             {NeuronKind::Sensory, NeuronKind::Inter, NeuronKind::Reflex, NeuronKind::Motor})
+            kind_[static_cast<int>(k)] = jsonString(toString(k));
+        for (SensorType t : {SensorType::Ir, SensorType::Light})
+            sensor_[static_cast<int>(t)] = jsonString(toString(t));
+        for (SensorMode m : {SensorMode::Direct, SensorMode::Inverse})
+            mode_[static_cast<int>(m)] = jsonString(toString(m));
+        for (MotorRole r : {MotorRole::LeftForward, MotorRole::LeftReverse, MotorRole::RightForward,
+                            MotorRole::RightReverse})
+            role_[static_cast<int>(r)] = jsonString(toString(r));
+        format_ = jsonString(QString(kNetworkFormat));
+    }
+
+    /// Appends the network to `out`.
+    void write(const Network& net, QByteArray& out) {
+        if (!fast_ || !writable(net)) {
+            out += compactJson(networkToJson(net));
+            return;
+        }
+        const qsizetype start = out.size();
+        out += "{\"format\":";
+        out += format_;
+        out += ",\"motor\":{\"gain\":";
+        number(out, net.motorParams().gain);
+        out += ",\"trace_tau_ms\":";
+        number(out, net.motorParams().tauMs);
+        out += "},\"neurons\":[";
+        bool first = true;
+        for (const Neuron& n : net.neurons()) {
+            out += first ? "{\"id\":" : ",{\"id\":";
+            first = false;
+            integer(out, n.id);
+            out += ",\"kind\":";
+            out += kind_[static_cast<int>(n.kind)];
+            if (n.kind == NeuronKind::Motor) {
+                out += ",\"motor_role\":";
+                out += role_[static_cast<int>(n.motor)];
+            }
+            out += ",\"refractory_ms\":";
+            number(out, unsignedZero(n.params.refractoryMs));
+            out += ",\"reset_mv\":";
+            number(out, unsignedZero(n.params.resetMv));
+            out += ",\"resting_mv\":";
+            number(out, unsignedZero(n.params.restingMv));
+            const bool sensory = n.kind == NeuronKind::Sensory;
+            if (sensory) {
+                out += ",\"sensor\":";
+                out += sensor_[static_cast<int>(n.sensor)];
+            }
+            out += ",\"sensor_gain_mv\":";
+            number(out, unsignedZero(n.params.sensorGainMv));
+            if (sensory) {
+                out += ",\"sensor_mode\":";
+                out += mode_[static_cast<int>(n.mode)];
+                out += ",\"sensor_position\":";
+                integer(out, n.sensorPosition);
+            }
+            out += ",\"tau_m_ms\":";
+            number(out, unsignedZero(n.params.tauMs));
+            out += ",\"threshold_mv\":";
+            number(out, unsignedZero(n.params.thresholdMv));
+            out += '}';
+        }
+        out += "],\"next_neuron_id\":";
+        integer(out, net.nextNeuronId());
+        out += ",\"next_synapse_id\":";
+        integer(out, net.nextSynapseId());
+        out += ",\"synapses\":[";
+        first = true;
+        for (const Synapse& syn : net.synapses()) {
+            out += first ? "{\"delay_steps\":" : ",{\"delay_steps\":";
+            first = false;
+            integer(out, syn.delaySteps);
+            out += ",\"id\":";
+            integer(out, syn.id);
+            out += ",\"post\":";
+            integer(out, syn.post);
+            out += ",\"pre\":";
+            integer(out, syn.pre);
+            out += ",\"weight_mv\":";
+            number(out, unsignedZero(syn.weightMv));
+            out += '}';
+        }
+        out += "],\"version\":";
+        integer(out, kNetworkFormatVersion);
+        out += '}';
+        if (!checked_) {
+            checked_ = true;
+            const QByteArray reference = compactJson(networkToJson(net));
+            const qsizetype written = out.size() - start;
+            if (written != reference.size() ||
+                std::memcmp(out.constData() + start, reference.constData(),
+                            static_cast<std::size_t>(written)) != 0) {
+                fast_ = false;
+                out.truncate(start);
+                out += reference;
+            }
+        }
+    }
+
+    /// A generous estimate of the bytes write() appends for `net`.
+    static qsizetype sizeHint(const Network& net) {
+        return 256 + 200 * static_cast<qsizetype>(net.neurons().size()) +
+               100 * static_cast<qsizetype>(net.synapses().size());
+    }
+
+private:
+    static bool writable(const Network& net) {
+        for (const Neuron& n : net.neurons()) {
+            if (!n.label.isEmpty() || n.diagramX || n.diagramY)
+                return false;
+        }
+        for (const Synapse& s : net.synapses()) {
+            if (s.postSynapse)
+                return false;
+        }
+        return true;
+    }
+    /// networkToJson() writes -0.0 as 0 for these values.
+    static double unsignedZero(double x) { return x == 0.0 ? 0.0 : x; }
+
+    static QByteArray jsonString(const QString& s) {
+        QJsonArray a;
+        a.append(s);
+        const QByteArray b = QJsonDocument(a).toJson(QJsonDocument::Compact);
+        return b.mid(1, b.size() - 2);
+    }
+
+    static void integer(QByteArray& out, int v) {
+        char buf[16];
+        const auto r = std::to_chars(buf, buf + sizeof(buf), v);
+        out.append(buf, static_cast<qsizetype>(r.ptr - buf));
+    }
+
+    void number(QByteArray& out, double d) {
+        if (std::isfinite(d) && std::trunc(d) != d) {
+            out += QByteArray::number(d, 'g', QLocale::FloatingPointShortest);
+            return;
+        }
+        std::uint64_t bits = 0;
+        std::memcpy(&bits, &d, sizeof(bits));
+        auto it = integral_.find(bits);
+        if (it == integral_.end()) {
+            QJsonArray a;
+            a.append(d);
+            const QByteArray b = QJsonDocument(a).toJson(QJsonDocument::Compact);
+            it = integral_.emplace(bits, b.mid(1, b.size() - 2)).first;
+        }
+        out += it->second;
+    }
+
+    QByteArray kind_[4], sensor_[2], mode_[2], role_[4], format_;
+    std::unordered_map<std::uint64_t, QByteArray> integral_;
+    bool fast_ = true;
+    bool checked_ = false;
+};
+
+/// `"key":value` as QJsonDocument writes that member of a compact object.
+QByteArray compactMember(const QString& key, const QJsonValue& value) {
+    QJsonObject one;
+    one.insert(key, value);
+    const QByteArray b = QJsonDocument(one).toJson(QJsonDocument::Compact);
+    return b.mid(1, b.size() - 2);
+}
+
+/// The checkpoint document: byte for byte what QJsonDocument writes for the whole object
+/// (keys sorted, compact), assembled from its members in one buffer so that the networks are
+/// neither parsed back nor copied into a QJsonArray (tests/core/perf/tst_fastpath.cpp).
+QByteArray checkpointBytes(const EvolutionCheckpoint& cp) {
+    QJsonArray scores;
+    for (std::size_t i = 0; i < cp.population.size(); ++i)
+        scores.append(i < cp.scores.size() ? cp.scores[i] : 0.0);
+    // "[s0,s1,...]": numbers hold no comma.
+    const QByteArray scoreList = QJsonDocument(scores).toJson(QJsonDocument::Compact);
+    const QList<QByteArray> scoreText = scoreList.mid(1, scoreList.size() - 2).split(',');
+
     QJsonArray rng;
     for (std::uint64_t w : cp.rng.words) rng.append(hex64(w));
+    const QString populationKey = QStringLiteral("population");
     QJsonObject root;
     root.insert(QStringLiteral("format"), kCheckpointFormat);
     root.insert(QStringLiteral("version"), kCheckpointVersion);
@@ -322,8 +550,39 @@ QByteArray checkpointToJson(const EvolutionCheckpoint& cp) {
     root.insert(QStringLiteral("evaluations"), static_cast<double>(cp.evaluations));
     root.insert(QStringLiteral("best_so_far"), cp.bestSoFar);
     root.insert(QStringLiteral("rng_state"), rng);
-    root.insert(QStringLiteral("population"), pop);
-    return QJsonDocument(root).toJson(QJsonDocument::Compact);
+    root.insert(populationKey, QJsonValue());  // placeholder: its place in the key order
+
+    qsizetype size = 8192;
+    for (const Network& net : cp.population) size += CompactNetworkWriter::sizeHint(net) + 64;
+    QByteArray out;
+    out.reserve(size);
+    CompactNetworkWriter writer;
+    out += '{';
+    for (auto it = root.constBegin(); it != root.constEnd(); ++it) {
+        if (it != root.constBegin())
+            out += ',';
+        if (it.key() != populationKey) {
+            out += compactMember(it.key(), it.value());
+            continue;
+        }
+        out += "\"population\":[";
+        for (std::size_t i = 0; i < cp.population.size(); ++i) {
+            out += i > 0 ? ",{\"network\":" : "{\"network\":";
+            writer.write(cp.population[i], out);
+            out += ",\"score\":";
+            out += scoreText[static_cast<qsizetype>(i)];
+            out += '}';
+        }
+        out += ']';
+    }
+    out += '}';
+    return out;
+}
+
+}  // namespace
+
+QByteArray checkpointToJson(const EvolutionCheckpoint& cp) {
+    return checkpointBytes(cp);
 }
 
 EvolutionCheckpoint parseCheckpoint(const QByteArray& data, const QString& source) {

@@ -15,6 +15,7 @@
 #include <QString>
 #include <atomic>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "evolution/EvolutionConfig.h"
@@ -23,6 +24,8 @@
 #include "world/World.h"
 
 namespace arbib {
+
+class NetworkEvaluator;
 
 /// The statistics of one evaluated generation (one row of stats.csv). Fitness figures are
 /// of the scaled accumulator values a_j (section 2.3), not of the shifted F_j.
@@ -60,7 +63,7 @@ struct EvolutionCheckpoint {
 
 /// Checkpoint file ("format": "arbib-evolution-checkpoint", "version": 1): the config
 /// snapshot, the run's Rng state (hex words), each individual's network (the network file's
-/// JSON, which keeps its id counters) and a_j.
+/// JSON, which keeps its id counters) and a_j. Compact JSON, keys sorted.
 QByteArray checkpointToJson(const EvolutionCheckpoint& cp);
 EvolutionCheckpoint parseCheckpoint(const QByteArray& data, const QString& source);
 
@@ -116,6 +119,8 @@ private:
 
     EvolutionConfig config_;
     World world_;
+    /// The world compiled once for the whole run (built by the first evaluation).
+    std::shared_ptr<const NetworkEvaluator> evaluator_;
     int run_ = 0;
     std::uint64_t seed_ = 0;
     Rng rng_;

@@ -3,13 +3,185 @@
 #include <algorithm>
 #include <numeric>
 
+#include <limits>
+
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+#include <immintrin.h>
+#endif
+
 namespace arbib {
+
+namespace {
+
+/// The arrays of one update pass (CompiledNetwork::step(), part 1), `stride` neurons.
+struct UpdatePass {
+    std::size_t stride;
+    double* v;
+    double* refractory;
+    double* pending;  ///< the current slot, cleared as it is read
+    const double* vInf;
+    const double* decay;
+    const double* threshold;
+    const double* resetMv;
+    const double* refractorySteps;
+    int* fired;  ///< receives the indices of the neurons that fire, ascending
+};
+
+/// Lane indices of the set bits of a 4-bit mask, ascending (then padding), and their number.
+struct LaneList {
+    std::int32_t lane[4];
+    int count;
+};
+constexpr LaneList laneList(int m) {
+    LaneList l{{0, 0, 0, 0}, 0};
+    for (int b = 0; b < 4; ++b) {
+        if (m & (1 << b))
+            l.lane[l.count++] = b;
+    }
+    return l;
+}
+constexpr LaneList kLanes[16] = {laneList(0),  laneList(1),  laneList(2),  laneList(3),
+                                 laneList(4),  laneList(5),  laneList(6),  laneList(7),
+                                 laneList(8),  laneList(9),  laneList(10), laneList(11),
+                                 laneList(12), laneList(13), laneList(14), laneList(15)};
+
+// Every neuron, as stepLif(): V <- V_inf + (V - V_inf) * decay + input unless refractory
+// (V <- V_reset, input discarded, counter - 1); a spike at V >= V_th resets V and starts the
+// refractory count. Computed for all lanes and then selected, with the same operations in the
+// same order as stepLif() (no fused multiply-add in either version), so the values are
+// stepLif()'s bit for bit. Returns the number of neurons that fired.
+
+// The pointers are copied into locals: stores through them could otherwise alias the pass.
+// The selections are written as and / andnot / or (a blend of a loaded value is turned into
+// branches by GCC).
+
+#if defined(__SSE2__)
+int updateSse2(const UpdatePass& pass) {
+    const std::size_t stride = pass.stride;
+    double* const v = pass.v;
+    double* const refractory = pass.refractory;
+    double* const pending = pass.pending;
+    const double* const vInf = pass.vInf;
+    const double* const decay = pass.decay;
+    const double* const threshold = pass.threshold;
+    const double* const resetMv = pass.resetMv;
+    const double* const refractorySteps = pass.refractorySteps;
+    int* const fired = pass.fired;
+    const __m128d zero = _mm_setzero_pd();
+    const __m128d one = _mm_set1_pd(1.0);
+    int count = 0;
+    for (std::size_t i = 0; i < stride; i += 2) {
+        const __m128d vi = _mm_loadu_pd(vInf + i);
+        const __m128d decayed =
+            _mm_mul_pd(_mm_sub_pd(_mm_loadu_pd(v + i), vi), _mm_loadu_pd(decay + i));
+        const __m128d next = _mm_add_pd(_mm_add_pd(vi, decayed), _mm_loadu_pd(pending + i));
+        _mm_storeu_pd(pending + i, zero);
+        const __m128d left = _mm_loadu_pd(refractory + i);
+        const __m128d held = _mm_cmpgt_pd(left, zero);
+        const __m128d fire = _mm_andnot_pd(held, _mm_cmpge_pd(next, _mm_loadu_pd(threshold + i)));
+        const __m128d reset = _mm_or_pd(held, fire);
+        _mm_storeu_pd(v + i, _mm_or_pd(_mm_and_pd(reset, _mm_loadu_pd(resetMv + i)),
+                                       _mm_andnot_pd(reset, next)));
+        const __m128d counted = _mm_sub_pd(left, _mm_and_pd(held, one));
+        _mm_storeu_pd(refractory + i, _mm_or_pd(_mm_and_pd(fire, _mm_loadu_pd(refractorySteps + i)),
+                                                _mm_andnot_pd(fire, counted)));
+        const LaneList& lanes = kLanes[_mm_movemask_pd(fire)];
+        fired[count] = static_cast<int>(i) + lanes.lane[0];
+        fired[count + 1] = static_cast<int>(i) + lanes.lane[1];
+        count += lanes.count;
+    }
+    return count;
+}
+#endif
+
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+#define ARBIB_HAVE_AVX_PATH 1
+__attribute__((target("avx"))) int updateAvx(const UpdatePass& pass) {
+    const std::size_t stride = pass.stride;
+    double* const v = pass.v;
+    double* const refractory = pass.refractory;
+    double* const pending = pass.pending;
+    const double* const vInf = pass.vInf;
+    const double* const decay = pass.decay;
+    const double* const threshold = pass.threshold;
+    const double* const resetMv = pass.resetMv;
+    const double* const refractorySteps = pass.refractorySteps;
+    int* const fired = pass.fired;
+    const __m256d zero = _mm256_setzero_pd();
+    const __m256d one = _mm256_set1_pd(1.0);
+    int count = 0;
+    for (std::size_t i = 0; i < stride; i += 4) {
+        const __m256d vi = _mm256_loadu_pd(vInf + i);
+        const __m256d decayed =
+            _mm256_mul_pd(_mm256_sub_pd(_mm256_loadu_pd(v + i), vi), _mm256_loadu_pd(decay + i));
+        const __m256d next =
+            _mm256_add_pd(_mm256_add_pd(vi, decayed), _mm256_loadu_pd(pending + i));
+        _mm256_storeu_pd(pending + i, zero);
+        const __m256d left = _mm256_loadu_pd(refractory + i);
+        const __m256d held = _mm256_cmp_pd(left, zero, _CMP_GT_OQ);
+        const __m256d fire =
+            _mm256_andnot_pd(held, _mm256_cmp_pd(next, _mm256_loadu_pd(threshold + i), _CMP_GE_OQ));
+        const __m256d reset = _mm256_or_pd(held, fire);
+        _mm256_storeu_pd(v + i, _mm256_or_pd(_mm256_and_pd(reset, _mm256_loadu_pd(resetMv + i)),
+                                             _mm256_andnot_pd(reset, next)));
+        const __m256d counted = _mm256_sub_pd(left, _mm256_and_pd(held, one));
+        _mm256_storeu_pd(refractory + i,
+                         _mm256_or_pd(_mm256_and_pd(fire, _mm256_loadu_pd(refractorySteps + i)),
+                                      _mm256_andnot_pd(fire, counted)));
+        const LaneList& lanes = kLanes[_mm256_movemask_pd(fire)];
+        _mm_storeu_si128(
+            reinterpret_cast<__m128i*>(fired + count),
+            _mm_add_epi32(_mm_set1_epi32(static_cast<int>(i)),
+                          _mm_loadu_si128(reinterpret_cast<const __m128i*>(lanes.lane))));
+        count += lanes.count;
+    }
+    return count;
+}
+#endif
+
+#if !defined(__SSE2__)
+int updatePlain(const UpdatePass& p) {
+    int count = 0;
+    for (std::size_t i = 0; i < p.stride; ++i) {
+        const double next = p.vInf[i] + (p.v[i] - p.vInf[i]) * p.decay[i] + p.pending[i];
+        p.pending[i] = 0.0;
+        const bool held = p.refractory[i] > 0.0;
+        const bool fire = !held && next >= p.threshold[i];
+        p.v[i] = held || fire ? p.resetMv[i] : next;
+        p.refractory[i] = fire   ? p.refractorySteps[i]
+                          : held ? p.refractory[i] - 1.0
+                                 : p.refractory[i];
+        p.fired[count] = static_cast<int>(i);
+        count += fire ? 1 : 0;
+    }
+    return count;
+}
+#endif
+
+using UpdateFunction = int (*)(const UpdatePass&);
+
+/// The widest update this processor runs; all give the same bits.
+UpdateFunction chooseUpdate() {
+#if defined(ARBIB_HAVE_AVX_PATH)
+    __builtin_cpu_init();
+    if (__builtin_cpu_supports("avx"))
+        return updateAvx;
+#endif
+#if defined(__SSE2__)
+    return updateSse2;
+#else
+    return updatePlain;
+#endif
+}
+
+}  // namespace
 
 CompiledNetwork::CompiledNetwork(const Network& net, double stepMs) : stepMs_(stepMs) {
     const auto& neurons = net.neurons();
     const std::size_t n = neurons.size();
     ids_.reserve(n);
-    constants_.reserve(n);
+    for (auto* v : {&restingMv_, &gainMv_, &decay_, &thresholdMv_, &resetMv_, &refractorySteps_})
+        v->reserve(n);
     motorRole_.assign(n, -1);
     idToIndex_.reserve(n);
     for (std::size_t i = 0; i < n; ++i) {
@@ -17,7 +189,13 @@ CompiledNetwork::CompiledNetwork(const Network& net, double stepMs) : stepMs_(st
         const int index = static_cast<int>(i);
         const bool sensory = neuron.kind == NeuronKind::Sensory;
         ids_.push_back(neuron.id);
-        constants_.push_back(compileLif(neuron.params, stepMs, sensory));
+        const LifConstants c = compileLif(neuron.params, stepMs, sensory);
+        restingMv_.push_back(c.restingMv);
+        gainMv_.push_back(c.sensorGainMv);
+        decay_.push_back(c.decay);
+        thresholdMv_.push_back(c.thresholdMv);
+        resetMv_.push_back(c.resetMv);
+        refractorySteps_.push_back(static_cast<double>(c.refractorySteps));
         idToIndex_.emplace_back(neuron.id, index);
         if (sensory) {
             const auto position =
@@ -62,24 +240,38 @@ CompiledNetwork::CompiledNetwork(const Network& net, double stepMs) : stepMs_(st
     }
     std::partial_sum(rowStart_.begin(), rowStart_.end(), rowStart_.begin());
 
+    // Padding neurons: at rest at 0 mV with an infinite threshold, they never fire.
+    stride_ = (n + 3) / 4 * 4;
+    restingMv_.resize(stride_, 0.0);
+    gainMv_.resize(stride_, 0.0);
+    decay_.resize(stride_, 0.0);
+    thresholdMv_.resize(stride_, std::numeric_limits<double>::infinity());
+    resetMv_.resize(stride_, 0.0);
+    refractorySteps_.resize(stride_, 0.0);
     ringSize_ = maxDelay + 1;
-    state_.resize(n);
-    stimulus_.assign(n, 0.0);
-    spiked_.assign(n, 0);
-    fired_.assign(n, 0);
-    ring_.assign(n * static_cast<std::size_t>(ringSize_), 0.0);
+    vInfMv_.assign(stride_, 0.0);
+    v_.assign(stride_, 0.0);
+    refractory_.assign(stride_, 0.0);
+    fired_.assign(stride_ + 4, 0);
+    ring_.assign(stride_ * static_cast<std::size_t>(ringSize_), 0.0);
     reset();
 }
 
 void CompiledNetwork::reset() {
-    for (std::size_t i = 0; i < state_.size(); ++i) state_[i] = restingState(constants_[i]);
-    std::fill(stimulus_.begin(), stimulus_.end(), 0.0);
-    std::fill(spiked_.begin(), spiked_.end(), std::uint8_t{0});
+    for (std::size_t i = 0; i < v_.size(); ++i) {
+        v_[i] = restingMv_[i];                          // restingState()
+        vInfMv_[i] = restingMv_[i] + 0.0 * gainMv_[i];  // stimulus 0, as stepLif computes it
+    }
+    std::fill(refractory_.begin(), refractory_.end(), 0.0);
     firedCount_ = 0;
     std::fill(ring_.begin(), ring_.end(), 0.0);
     motorSpikes_.fill(0);
     steps_ = 0;
     slot_ = 0;
+}
+
+bool CompiledNetwork::spiked(int index) const {
+    return std::binary_search(fired_.begin(), fired_.begin() + firedCount_, index);
 }
 
 int CompiledNetwork::indexOf(int neuronId) const {
@@ -89,55 +281,65 @@ int CompiledNetwork::indexOf(int neuronId) const {
 }
 
 void CompiledNetwork::step(const SensorFrame& sensors) {
+    setInput(sensors);
+    step();
+}
+
+void CompiledNetwork::setInput(const SensorFrame& sensors) {
+    // V_inf of stepLif(), computed once per reading instead of once per step.
+    for (const SensorTap& tap : sensorTaps_) {
+        const double raw =
+            tap.type == SensorType::Ir ? sensors.ir[tap.position] : sensors.light[tap.position];
+        const auto i = static_cast<std::size_t>(tap.index);
+        vInfMv_[i] = restingMv_[i] + sensoryStimulus(tap.type, tap.mode, raw) * gainMv_[i];
+    }
+}
+
+void CompiledNetwork::step() {
     ++steps_;
     // slot_ == steps_ % ringSize_, kept by increment instead of a division.
     if (++slot_ == ringSize_)
         slot_ = 0;
-    const std::size_t ring = static_cast<std::size_t>(ringSize_);
     const int slot = slot_;
+    const std::size_t stride = stride_;
 
-    for (const SensorTap& tap : sensorTaps_) {
-        const double raw =
-            tap.type == SensorType::Ir ? sensors.ir[tap.position] : sensors.light[tap.position];
-        stimulus_[static_cast<std::size_t>(tap.index)] = sensoryStimulus(tap.type, tap.mode, raw);
-    }
+    // 1. Every neuron's update (see chooseUpdate()).
+    static const UpdateFunction update = chooseUpdate();
+    const UpdatePass pass{stride,
+                          v_.data(),
+                          refractory_.data(),
+                          ring_.data() + static_cast<std::size_t>(slot) * stride,
+                          vInfMv_.data(),
+                          decay_.data(),
+                          thresholdMv_.data(),
+                          resetMv_.data(),
+                          refractorySteps_.data(),
+                          fired_.data()};
+    const int firedCount = update(pass);
 
-    // Update and propagation in one pass: a spike of step n lands in slots n + d with
-    // 1 <= d < ringSize_, never in the current slot that later neurons of this pass read, and
-    // each target slot still receives its weights by presynaptic index, then synapse order.
-    // Raw pointers: the byte stores to spiked_ could otherwise alias every member.
-    const std::size_t n = state_.size();
-    LifState* state = state_.data();
-    const LifConstants* constants = constants_.data();
-    const double* stimulus = stimulus_.data();
+    // 2. Propagation of this step's spikes, by presynaptic index then synapse order (the
+    // summation order of every target slot). A spike lands in slots n + d, 1 <= d < ringSize_,
+    // never in the one read above.
+    const int* firedList = fired_.data();
     const std::int8_t* motorRole = motorRole_.data();
-    std::uint8_t* spiked = spiked_.data();
-    double* pendingRing = ring_.data();
     const int* rowStart = rowStart_.data();
     const int* synPost = synPost_.data();
     const int* synDelay = synDelay_.data();
     const double* synWeight = synWeightMv_.data();
+    double* ring = ring_.data();
     const int ringSize = ringSize_;
     int motorCount[4] = {0, 0, 0, 0};
-    int* firedList = fired_.data();
-    int firedCount = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        double& pending = pendingRing[i * ring + static_cast<std::size_t>(slot)];
-        const bool fired = stepLif(state[i], constants[i], stimulus[i], pending);
-        pending = 0.0;
-        spiked[i] = fired ? 1 : 0;
-        if (!fired)
-            continue;
-        firedList[firedCount++] = static_cast<int>(i);
-        if (motorRole[i] >= 0)
-            ++motorCount[motorRole[i]];
-        const int end = rowStart[i + 1];
-        for (int k = rowStart[i]; k < end; ++k) {
-            int arrival = slot + synDelay[k];
+    for (int k = 0; k < firedCount; ++k) {
+        const int f = firedList[k];
+        if (motorRole[f] >= 0)
+            ++motorCount[motorRole[f]];
+        const int end = rowStart[f + 1];
+        for (int s = rowStart[f]; s < end; ++s) {
+            int arrival = slot + synDelay[s];
             if (arrival >= ringSize)
                 arrival -= ringSize;
-            pendingRing[static_cast<std::size_t>(synPost[k]) * ring +
-                        static_cast<std::size_t>(arrival)] += synWeight[k];
+            ring[static_cast<std::size_t>(arrival) * stride +
+                 static_cast<std::size_t>(synPost[s])] += synWeight[s];
         }
     }
     for (std::size_t r = 0; r < 4; ++r) motorSpikes_[r] = motorCount[r];

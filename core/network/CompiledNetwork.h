@@ -23,21 +23,28 @@ public:
     /// should be valid (Network::validate()); delays are clamped to 1..kMaxDelaySteps.
     CompiledNetwork(const Network& net, double stepMs);
 
-    /// All potentials at rest, nothing pending, not refractory; step counter 0.
+    /// All potentials at rest, nothing pending, not refractory, no sensor input; step counter 0.
     void reset();
     /// Advances every neuron by one integration step; sensory neurons read `sensors`. After
     /// the call stepCount() is n for the n-th step since reset() (see docs/neuron-model.md).
+    /// The same as setInput(sensors) followed by step().
     void step(const SensorFrame& sensors);
+    /// Sets the reading that the sensory neurons see in the following step() calls (a control
+    /// step holds one reading for all its substeps).
+    void setInput(const SensorFrame& sensors);
+    /// Advances every neuron by one integration step with the reading of the last setInput()
+    /// (none after reset(): every stimulus 0).
+    void step();
 
     int size() const { return static_cast<int>(ids_.size()); }
     int neuronId(int index) const { return ids_[index]; }
     int indexOf(int neuronId) const;  ///< -1 when absent
-    bool spiked(int index) const { return spiked_[index] != 0; }
+    bool spiked(int index) const;     ///< whether neuron `index` spiked in the last step
     /// The neurons that spiked in the last step: spikedIndex(0 .. spikedCount() - 1) are their
     /// indices, ascending (the set of i with spiked(i)), for loops that skip silent neurons.
     int spikedCount() const { return firedCount_; }
     int spikedIndex(int k) const { return fired_[static_cast<std::size_t>(k)]; }
-    double potential(int index) const { return state_[index].vMv; }  ///< mV
+    double potential(int index) const { return v_[index]; }  ///< mV
     /// Spikes emitted in the last step by motor neurons of each MotorRole (indexed by the enum).
     const std::array<int, 4>& motorSpikes() const { return motorSpikes_; }
     std::int64_t stepCount() const { return steps_; }
@@ -52,14 +59,19 @@ private:
         std::size_t position;  ///< 0..7
     };
 
-    // Per neuron, by dense index (the order of Network::neurons()).
+    // Per neuron, by dense index (the order of Network::neurons()), one array per quantity so
+    // that the update runs over contiguous doubles, four (AVX) or two (SSE2) neurons per
+    // instruction. The arrays are padded to stride_ (a multiple of 4) with neurons that never
+    // fire and receive nothing.
     std::vector<int> ids_;
-    std::vector<LifConstants> constants_;
-    std::vector<LifState> state_;
-    std::vector<double> stimulus_;        ///< s of the current step, 0 for non-sensory neurons
+    std::size_t stride_ = 0;
+    std::vector<double> restingMv_, gainMv_, decay_, thresholdMv_, resetMv_, refractorySteps_;
+    /// V_inf = E_L + s * G of the current input (E_L + 0 * G for non-sensory neurons).
+    std::vector<double> vInfMv_;
+    std::vector<double> v_;               ///< membrane potential (mV)
+    std::vector<double> refractory_;      ///< steps of refractoriness left (whole numbers)
     std::vector<std::int8_t> motorRole_;  ///< MotorRole as int, -1 for non-motor neurons
-    std::vector<std::uint8_t> spiked_;
-    std::vector<int> fired_;  ///< size(); the first firedCount_ are the last step's spikes
+    std::vector<int> fired_;  ///< stride_ + 4; the first firedCount_ are the last step's spikes
     int firedCount_ = 0;
     std::vector<SensorTap> sensorTaps_;
     std::vector<std::pair<int, int>> idToIndex_;  ///< sorted by id
@@ -70,7 +82,7 @@ private:
     std::vector<double> synWeightMv_;
     std::vector<int> synDelay_;
 
-    // Pending input: ring_[i * ringSize_ + (step % ringSize_)] is the mV arriving at neuron i in
+    // Pending input: ring_[(step % ringSize_) * stride_ + i] is the mV arriving at neuron i in
     // that step; ringSize_ = max delay + 1.
     std::vector<double> ring_;
     int ringSize_ = 1;

@@ -164,6 +164,9 @@ struct MichelSamples {
     std::array<std::array<std::array<Vec2, 5>, 3>, kSensorCount> points{};
     std::array<Vec2, kSensorCount> centre{};
     std::array<double, kSensorCount> radius{};
+    /// Largest distance of any sample point from the robot's centre: when the disc of this
+    /// radius about the centre is clear, all eight sums are 0.
+    double reach = 0.0;
     // skip[ray][k][D]: the first point after k that may be in an obstacle when point k's pixel
     // has clearance D (points nearer to point k than (D - 1) pixels are free). The same for
     // every sensor: its points are a rigid motion of the same offsets.
@@ -195,6 +198,9 @@ struct MichelSamples {
                     r = std::max(r, std::hypot(q.x - centre[i].x, q.y - centre[i].y));
             }
             radius[i] = r;
+            for (const auto& ray : points[i]) {
+                for (const Vec2& q : ray) reach = std::max(reach, std::hypot(q.x, q.y));
+            }
         }
         for (int ray = 0; ray < 3; ++ray) {
             const auto& pts = points[0][static_cast<std::size_t>(ray)];
@@ -202,8 +208,8 @@ struct MichelSamples {
                 for (int d = 0; d <= ObstacleRaster::kMaxClearance; ++d) {
                     const double free = (d - 1) * px - kSkipMargin;
                     int next = k + 1;
-                    while (next < 5 && std::hypot(pts[next].x - pts[k].x,
-                                                  pts[next].y - pts[k].y) < free) {
+                    while (next < 5 &&
+                           std::hypot(pts[next].x - pts[k].x, pts[next].y - pts[k].y) < free) {
                         ++next;
                     }
                     skip[ray][k][d] = static_cast<std::uint8_t>(next);
@@ -234,6 +240,12 @@ struct KheperaSim::Impl {
     double trigTheta = std::numeric_limits<double>::quiet_NaN();
     double cosTheta = 1.0, sinTheta = 0.0;
 
+    // The Michel sums (before noise) of the last sense() through a non-const robot, and the
+    // pose (bit patterns) they were computed at: a robot that did not move reads the same.
+    bool michelValid = false;
+    std::uint64_t michelPose[3] = {0, 0, 0};
+    std::array<double, kSensorCount> michelCache{};
+
     // Free-space certificate: from (certX, certY) every obstacle box is more than certGap away
     // (Chebyshev) and so is the arena's edge, so at a pose (x, y) everything is more than
     // certGap - |x - certX| - |y - certY| away. While that exceeds the contact reach, no
@@ -246,6 +258,7 @@ struct KheperaSim::Impl {
         stamp.assign(model->rects.size(), 0);
         stampGen = 0;
         certGap = -1.0;
+        michelValid = false;
     }
 
     /// Lower bound (m) on the Chebyshev distance from the robot's centre to every obstacle box
@@ -275,9 +288,7 @@ struct KheperaSim::Impl {
     }
 
     /// True when no obstacle box and no arena side can be within `reach` (m) of the centre.
-    bool certainlyClear(double reach) const {
-        return certifiedGap() > reach + kSkipMargin;
-    }
+    bool certainlyClear(double reach) const { return certifiedGap() > reach + kSkipMargin; }
 
     const World& world() const { return model->world; }
 
@@ -477,6 +488,17 @@ struct KheperaSim::Impl {
         pose = origin;  // nowhere free: leave it where the push-out put it
     }
 
+    /// The eight Michel sums at the current pose (heading cos c, sin s). The same clearance
+    /// test as michelSum()'s, once for all sensors first: in open floor the 120 sample points
+    /// are all clear and no sensor needs a look.
+    void michelSums(double c, double s, std::array<double, kSensorCount>& out) const {
+        const bool allClear =
+            (model->raster.clearanceAt(pose.x, pose.y) - 1) * model->raster.pixelSize() >
+            michelSamples().reach + kSkipMargin;
+        for (int i = 0; i < kSensorCount; ++i)
+            out[static_cast<std::size_t>(i)] = allClear ? 0.0 : michelSum(i, c, s);
+    }
+
     /// Michel 1996 raw sum S of sensor i (before noise) with the heading's cos c and sin s.
     double michelSum(int i, double c, double s) const {
         const MichelSamples& ms = michelSamples();
@@ -632,14 +654,42 @@ int KheperaSim::contactCount() const {
 }
 
 SensorFrame KheperaSim::sense(Rng& rng) const {
-    const Impl& m = *d_;
+    return senseWith(*d_, rng, nullptr);
+}
+
+SensorFrame KheperaSim::sense(Rng& rng) {
+    Impl& m = *d_;
+    if (m.params.irModel != IrModel::Michel1996)
+        return senseWith(m, rng, nullptr);
+    std::uint64_t pose[3];
+    std::memcpy(&pose[0], &m.pose.x, sizeof(double));
+    std::memcpy(&pose[1], &m.pose.y, sizeof(double));
+    std::memcpy(&pose[2], &m.pose.theta, sizeof(double));
+    if (!m.michelValid || pose[0] != m.michelPose[0] || pose[1] != m.michelPose[1] ||
+        pose[2] != m.michelPose[2]) {
+        double c = 1.0, s = 0.0;
+        m.trig(m.pose.theta, c, s);
+        m.michelSums(c, s, m.michelCache);
+        std::copy(pose, pose + 3, m.michelPose);
+        m.michelValid = true;
+    }
+    return senseWith(m, rng, &m.michelCache);
+}
+
+SensorFrame KheperaSim::senseWith(const Impl& m, Rng& rng,
+                                  const std::array<double, kSensorCount>* sums) {
     const KheperaParams& p = m.params;
     double c = 1.0, s = 0.0;
     m.trig(m.pose.theta, c, s);
     SensorFrame out;
     if (p.irModel == IrModel::Michel1996) {
+        std::array<double, kSensorCount> computed;
+        if (sums == nullptr) {
+            m.michelSums(c, s, computed);
+            sums = &computed;
+        }
         for (int i = 0; i < kSensorCount; ++i) {
-            double value = m.michelSum(i, c, s);
+            double value = (*sums)[static_cast<std::size_t>(i)];
             if (value < kIrNoiseThreshold) {
                 value = p.sensorNoise ? static_cast<double>(rng.uniformInt(0, 6)) : 0.0;
             } else {
@@ -677,8 +727,8 @@ SensorFrame KheperaSim::sense(Rng& rng) const {
             double nearest = kKheperaIIRange;
             for (int ray = -1; ray <= 1; ++ray) {
                 const double a = m.pose.theta + sp.heading + ray * 15.0 * kDeg;
-                nearest = std::min(nearest, m.rayDistance(sx, sy, std::cos(a), std::sin(a), near,
-                                                          nearCount));
+                nearest = std::min(
+                    nearest, m.rayDistance(sx, sy, std::cos(a), std::sin(a), near, nearCount));
             }
             double value = kheperaIIProximity(nearest);
             if (p.sensorNoise)

@@ -6,6 +6,7 @@
 // resolved with Box2D's collision routines so the body never overlaps an obstacle.
 // SI units throughout (m, s, rad); the Box2D scale conversion lives in one place (BoxScale.h).
 // All randomness comes from the Rng passed in, so one seeded generator drives a whole run.
+#include <array>
 #include <memory>
 
 #include "robot/SensorFrame.h"
@@ -82,6 +83,11 @@ public:
     /// uniform(0.95, 1.05) each). Without sensorNoise it draws nothing. Allocates nothing and
     /// writes nothing: concurrent sense() calls on one robot are safe.
     SensorFrame sense(Rng& rng) const;
+    /// The same reading. Through a non-const robot the Michel IR sums of the last call are
+    /// kept and reused while the robot stands still (the same pose, bit for bit), which is
+    /// exact: they depend on the pose and the world alone. Not safe concurrently with any
+    /// other call on this robot.
+    SensorFrame sense(Rng& rng);
     /// Drives for `dt` seconds at the commanded wheel speeds (m/s) with motor noise, then
     /// resolves contacts. Returns the number of obstacles (and border sides) in contact after
     /// the move; 0 means the robot moved freely. With motorNoise, draws exactly 2 variates per
@@ -99,6 +105,9 @@ public:
 
 private:
     struct Impl;
+    /// sense() with the Michel sums given (or computed when `sums` is null).
+    static SensorFrame senseWith(const Impl& m, Rng& rng,
+                                 const std::array<double, kSensorCount>* sums);
     std::unique_ptr<Impl> d_;
 };
 

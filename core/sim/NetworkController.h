@@ -4,7 +4,7 @@
 // of each substep to the motor decoder, and leaves the wheel commands (-1..1). Simulation and the
 // real-robot ControlLoop both step their network through this class, so the two run the same
 // nervous system the same way (docs/simulation.md, docs/serial.md).
-// step() allocates nothing once the spike buffer is warm; not thread-safe.
+// step() allocates nothing; not thread-safe (lastSpikes() fills its buffer on first use).
 #include <array>
 #include <vector>
 
@@ -35,8 +35,10 @@ public:
     double rightCommand() const { return decoder_.rightCommand(); }  ///< -1..1
     const CompiledNetwork& compiled() const { return compiled_; }
     const MotorDecoder& motors() const { return decoder_; }
-    /// Spikes of the last step (capacity reserved for every neuron spiking every substep).
-    const std::vector<SpikeEvent>& lastSpikes() const { return spikes_; }
+    /// Spikes of the last step, by substep then neuron index (capacity reserved for every
+    /// neuron spiking every substep). Built from the substeps' spike lists when first asked
+    /// for, so a caller that never looks (evolution) does not pay for it.
+    const std::vector<SpikeEvent>& lastSpikes() const;
     /// Motor-neuron spikes in the last step, summed over its substeps, by MotorRole.
     const std::array<int, 4>& lastMotorSpikes() const { return motorSpikes_; }
 
@@ -45,7 +47,12 @@ private:
     MotorDecoder decoder_;
     double stepMs_ = 1.0;
     int substeps_ = 1;
-    std::vector<SpikeEvent> spikes_;
+    double t0Ms_ = 0.0;
+    /// Neuron indices that spiked in substep j: fired_[j * size + 0 .. firedCount_[j] - 1].
+    std::vector<int> fired_;
+    std::vector<int> firedCount_ = std::vector<int>(1, 0);
+    mutable std::vector<SpikeEvent> spikes_;
+    mutable bool spikesBuilt_ = true;
     std::array<int, 4> motorSpikes_{};
 };
 

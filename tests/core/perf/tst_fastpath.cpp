@@ -6,14 +6,19 @@
 //    50 obstacles and a 50-neuron network;
 //  - the clearance map equals a brute-force chessboard distance;
 //  - the Michel IR sums equal a plain evaluation of all 15 sample points at many poses;
-//  - NetworkEvaluator equals a trial-by-trial Simulation in a freshly built world.
+//  - NetworkEvaluator equals a trial-by-trial Simulation in a freshly built world;
+//  - the checkpoint file equals the QJsonDocument of the whole checkpoint, as first written.
 #include <QCryptographicHash>
 #include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QTemporaryDir>
 #include <QtTest>
 #include <algorithm>
 #include <cmath>
 
+#include "evolution/EvolutionRun.h"
 #include "evolution/Fitness.h"
 #include "network/NetworkJson.h"
 #include "robot/Khepera.h"
@@ -71,7 +76,7 @@ double plainMichelSum(const ObstacleRaster& raster, const Pose& pose, int sensor
     for (int ray = 0; ray < 3; ++ray) {
         for (int k = 0; k < 5; ++k) {
             const double f = (ray == 1 ? kCentreForward[k] : kSideForward[k]) * px;
-            const double side = ray == 0 ? kSideSideways[k] * px
+            const double side = ray == 0   ? kSideSideways[k] * px
                                 : ray == 2 ? -kSideSideways[k] * px
                                            : 0.0;
             const double qx = sp.x + ca * f - sa * side, qy = sp.y + sa * f + ca * side;
@@ -82,6 +87,38 @@ double plainMichelSum(const ObstacleRaster& raster, const Pose& pose, int sensor
         }
     }
     return value;
+}
+
+/// The checkpoint as checkpointToJson() first wrote it: one QJsonDocument of the whole object,
+/// each network parsed back from networkToJson().
+QByteArray documentCheckpoint(const EvolutionCheckpoint& cp) {
+    QJsonArray pop;
+    for (std::size_t i = 0; i < cp.population.size(); ++i) {
+        QJsonObject ind;
+        ind.insert(QStringLiteral("score"), i < cp.scores.size() ? cp.scores[i] : 0.0);
+        ind.insert(QStringLiteral("network"),
+                   QJsonDocument::fromJson(networkToJson(cp.population[i])).object());
+        pop.append(ind);
+    }
+    auto hex = [](std::uint64_t v) {
+        return QStringLiteral("%1").arg(v, 16, 16, QLatin1Char('0'));
+    };
+    QJsonArray rng;
+    for (std::uint64_t w : cp.rng.words) rng.append(hex(w));
+    QJsonObject root;
+    root.insert(QStringLiteral("format"), QStringLiteral("arbib-evolution-checkpoint"));
+    root.insert(QStringLiteral("version"), 1);
+    root.insert(QStringLiteral("program_version"), cp.programVersion);
+    root.insert(QStringLiteral("config"), evolutionConfigToJson(cp.config));
+    root.insert(QStringLiteral("config_hash"), configHashString(cp.config));
+    root.insert(QStringLiteral("run"), cp.run);
+    root.insert(QStringLiteral("run_seed"), hex(runSeed(cp.config, cp.run)));
+    root.insert(QStringLiteral("generation"), cp.generation);
+    root.insert(QStringLiteral("evaluations"), static_cast<double>(cp.evaluations));
+    root.insert(QStringLiteral("best_so_far"), cp.bestSoFar);
+    root.insert(QStringLiteral("rng_state"), rng);
+    root.insert(QStringLiteral("population"), pop);
+    return QJsonDocument(root).toJson(QJsonDocument::Compact);
 }
 
 }  // namespace
@@ -100,23 +137,27 @@ private slots:
         // --spikes` recorded before the optimisations (docs/performance.md says how).
         QTest::newRow("figure2 arena michel")
             << examplePath(QStringLiteral("figure2.json")) << QStringLiteral("arena") << false
-            << true << QByteArray("5211c39a478071c5966a7c86fd1fd16c1050278f97f9584faa680707f3100eae")
+            << true
+            << QByteArray("5211c39a478071c5966a7c86fd1fd16c1050278f97f9584faa680707f3100eae")
             << QByteArray("065573c54dbe12be6aec27135e1b69e710b9158671f91ec696b9f925c275a0d8");
         QTest::newRow("figure6 lamps michel")
             << examplePath(QStringLiteral("figure6.json")) << QStringLiteral("lamps") << false
-            << true << QByteArray("d209b9e7ef74a7525197fb3781548e6aeac3ae53215e11db778435e110780b47")
+            << true
+            << QByteArray("d209b9e7ef74a7525197fb3781548e6aeac3ae53215e11db778435e110780b47")
             << QByteArray("c66378e4753c1d50c9338a34d2bb8d666aab69aafcecfaaf89fb2fe9d4bfe34e");
         QTest::newRow("figure6 lamps no noise")
             << examplePath(QStringLiteral("figure6.json")) << QStringLiteral("lamps") << false
-            << false << QByteArray("577d29fa0823db8e4eaba051f235bf16ddc57f497092c91c16b36d76838aa41a")
+            << false
+            << QByteArray("577d29fa0823db8e4eaba051f235bf16ddc57f497092c91c16b36d76838aa41a")
             << QByteArray();
         QTest::newRow("figure6 lamps kheperaII")
             << examplePath(QStringLiteral("figure6.json")) << QStringLiteral("lamps") << true
-            << true << QByteArray("5e9f03c33102294ee6284b5f8ba9215fede6501c06007b945c669a56e70068c3")
+            << true
+            << QByteArray("5e9f03c33102294ee6284b5f8ba9215fede6501c06007b945c669a56e70068c3")
             << QByteArray();
         QTest::newRow("evolved arena michel")
-            << dataPath(QStringLiteral("evolved.json")) << QStringLiteral("arena") << false
-            << true << QByteArray("e7d45c26b287ad4a28a579f3fba1eff4daedb3f82f666476aeaa53156937306e")
+            << dataPath(QStringLiteral("evolved.json")) << QStringLiteral("arena") << false << true
+            << QByteArray("e7d45c26b287ad4a28a579f3fba1eff4daedb3f82f666476aeaa53156937306e")
             << QByteArray("2ea79356c5f3836099ac25754c3923e74797910feb450c78a6b4a6136ca26b84");
         QTest::newRow("evolved arena kheperaII")
             << dataPath(QStringLiteral("evolved.json")) << QStringLiteral("arena") << true << true
@@ -229,8 +270,8 @@ private slots:
         int seen = 0;
         for (int n = 0; n < 20000; ++n) {
             // Poses anywhere, also overlapping obstacles or the border: setPose pushes them out.
-            robot.setPose({rng.uniform(0.0, w.width), rng.uniform(0.0, w.height),
-                           rng.uniform(-4.0, 4.0)});
+            robot.setPose(
+                {rng.uniform(0.0, w.width), rng.uniform(0.0, w.height), rng.uniform(-4.0, 4.0)});
             const SensorFrame f = robot.sense(unused);
             for (int i = 0; i < kSensorCount; ++i) {
                 double expected = plainMichelSum(raster, robot.pose(), i);
@@ -270,6 +311,63 @@ private slots:
             QCOMPARE(evaluator.evaluate(net, starts, 99), reference);
             QCOMPARE(evaluateNetwork(w, net, e, starts, 99), reference);
         }
+    }
+
+    void checkpointEqualsTheWholeDocument() {
+        EvolutionConfig c;
+        c.populationSize = 30;
+        c.generations = 4;
+        c.runs = 1;
+        c.evaluation.steps = 50;
+        EvolutionRun run(c, builtinWorld(QStringLiteral("arena")), 0);
+        for (int g = 0; g < 4; ++g) QVERIFY(run.runGeneration());
+        EvolutionCheckpoint cp = run.checkpoint();
+        QCOMPARE(checkpointToJson(cp), documentCheckpoint(cp));
+
+        // Values that QJsonValue stores as integers or writes with an exponent, signed zeros,
+        // labels, diagram positions, a synapse on a synapse, an empty network.
+        Rng rng(8);
+        for (std::size_t i = 0; i < cp.population.size(); ++i) {
+            Network& net = cp.population[i];
+            std::vector<Neuron> neurons = net.neurons();
+            for (Neuron& n : neurons) {
+                n.params.tauMs = i % 3 == 0 ? 1e-7 * rng.uniform(1.0, 2.0) : 20.0;
+                n.params.restingMv = i % 4 == 1 ? -0.0 : -70.25;
+                n.params.refractoryMs = i % 5 == 2 ? 123456.0 : 0.1 + 0.2;
+            }
+            Network changed;
+            changed.setMotorParams({i % 2 == 0 ? 1e5 : 99.5, i % 3 == 1 ? -0.0 : 1.0});
+            for (const Neuron& n : neurons) changed.addNeuron(n);
+            for (Synapse s : net.synapses()) {
+                if (i % 2 == 0)
+                    s.weightMv = std::round(s.weightMv);
+                if (i % 4 == 1 && changed.synapses().empty())
+                    s.weightMv = -0.0;
+                changed.addSynapse(s);
+            }
+            if (i == 5 && !neurons.empty()) {
+                Neuron labelled = neurons.back();
+                labelled.id = 900;
+                labelled.label = QStringLiteral("r\u00e9flexe \"1\"\n");
+                labelled.diagramX = 12.5;
+                labelled.diagramY = -3.0;
+                changed.addNeuron(labelled);
+            }
+            if (i == 6 && !net.synapses().empty()) {
+                Synapse onSynapse;
+                onSynapse.id = 990;
+                onSynapse.pre = neurons.front().id;
+                onSynapse.postSynapse = net.synapses().front().id;
+                onSynapse.weightMv = 3.0;
+                changed.addSynapse(onSynapse);
+            }
+            changed.setNextIds(std::max(net.nextNeuronId(), 901),
+                               std::max(net.nextSynapseId(), 991));
+            net = i == 7 ? Network{} : changed;
+        }
+        cp.scores[3] = 2.0;
+        cp.scores[4] = -0.0;
+        QCOMPARE(checkpointToJson(cp), documentCheckpoint(cp));
     }
 };
 
