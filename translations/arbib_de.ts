@@ -1,10 +1,62 @@
-<?xml version='1.0' encoding='utf-8'?>
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
 <TS version="2.1" language="de_DE">
 <context>
     <name>arbib::ArenaView</name>
     <message>
         <source>Wheel: zoom. Drag: pan. Double-click: fit to window.</source>
         <translation>Mausrad: Zoom. Ziehen: verschieben. Doppelklick: an Fenster anpassen.</translation>
+    </message>
+</context>
+<context>
+    <name>arbib::ConnectionDialog</name>
+    <message>
+        <source>Real Khepera Connection</source>
+        <translation>Verbindung zum echten Khepera</translation>
+    </message>
+    <message>
+        <source>The serial port of the Khepera (mode 3 of the robot&apos;s mode switch), or any device path, such as a pseudo-terminal made by &lt;tt&gt;arbib emulate --link /tmp/khepera&lt;/tt&gt;.</source>
+        <translation>Die serielle Schnittstelle des Khepera (Modus 3 am Moduswahlschalter des Roboters) oder ein beliebiger Gerätepfad, etwa ein von &lt;tt&gt;arbib emulate --link /tmp/khepera&lt;/tt&gt; angelegtes Pseudo-Terminal.</translation>
+    </message>
+    <message>
+        <source>Pick a listed serial port or type a device path</source>
+        <translation>Eine aufgeführte serielle Schnittstelle wählen oder einen Gerätepfad eingeben</translation>
+    </message>
+    <message>
+        <source>Refresh</source>
+        <translation>Aktualisieren</translation>
+    </message>
+    <message>
+        <source>List the serial ports again</source>
+        <translation>Die seriellen Schnittstellen neu auflisten</translation>
+    </message>
+    <message>
+        <source>&amp;Port:</source>
+        <translation>&amp;Schnittstelle:</translation>
+    </message>
+    <message>
+        <source>%1 (default)</source>
+        <translation>%1 (Standard)</translation>
+    </message>
+    <message>
+        <source>&amp;Baud rate:</source>
+        <translation>&amp;Baudrate:</translation>
+    </message>
+    <message>
+        <source>&amp;Test</source>
+        <translation>&amp;Testen</translation>
+    </message>
+    <message>
+        <source>Open the port, ask the robot for its version (B) and close</source>
+        <translation>Schnittstelle öffnen, den Roboter nach seiner Version fragen (B) und schließen</translation>
+    </message>
+    <message>
+        <source>The robot answered: %1</source>
+        <translation>Der Roboter antwortete: %1</translation>
+    </message>
+    <message>
+        <source>Asking %1 for its version…</source>
+        <translation>Frage %1 nach seiner Version…</translation>
     </message>
 </context>
 <context>
@@ -95,7 +147,7 @@
         <translation>Bestes zeigen</translation>
     </message>
     <message>
-        <source>Each generation's best network drives the robot in the arena</source>
+        <source>Each generation&apos;s best network drives the robot in the arena</source>
         <translation>Das beste Netz jeder Generation steuert den Roboter in der Arena</translation>
     </message>
     <message>
@@ -279,7 +331,7 @@
         <translation>Fertig; die Dateien liegen in %1</translation>
     </message>
     <message>
-        <source>Stopped; "Resume a Job…" continues it from %1</source>
+        <source>Stopped; &quot;Resume a Job…&quot; continues it from %1</source>
         <translation>Gestoppt; „Lauf fortsetzen…“ setzt ihn aus %1 fort</translation>
     </message>
     <message>
@@ -689,16 +741,100 @@
         <translation>Ungespeichertes Netz</translation>
     </message>
     <message>
-        <source>The network has unsaved changes. Save them before quitting?</source>
-        <translation>Das Netz hat ungespeicherte Änderungen. Vor dem Beenden speichern?</translation>
-    </message>
-    <message>
         <source>About ARBIB Workbench</source>
         <translation>Über ARBIB Workbench</translation>
     </message>
     <message>
-        <source>&lt;p&gt;&lt;b&gt;ARBIB Workbench&lt;/b&gt; %1&lt;/p&gt;&lt;p&gt;Evolves, runs and shows spiking nervous systems for a simulated Khepera robot, after French &amp;amp; Damper, GECCO 2001, in the spirit of Michel's Khepera Simulator.&lt;/p&gt;</source>
+        <source>&lt;p&gt;&lt;b&gt;ARBIB Workbench&lt;/b&gt; %1&lt;/p&gt;&lt;p&gt;Evolves, runs and shows spiking nervous systems for a simulated Khepera robot, after French &amp;amp; Damper, GECCO 2001, in the spirit of Michel&apos;s Khepera Simulator.&lt;/p&gt;</source>
         <translation>&lt;p&gt;&lt;b&gt;ARBIB Workbench&lt;/b&gt; %1&lt;/p&gt;&lt;p&gt;Entwickelt, startet und zeigt Nervensysteme aus spikenden Neuronen für einen simulierten Khepera-Roboter, nach French &amp;amp; Damper, GECCO 2001, im Geist von Michels Khepera Simulator.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>Real Khepera: %1</source>
+        <translation>Echter Khepera: %1</translation>
+    </message>
+    <message>
+        <source>St&amp;op</source>
+        <translation>Sto&amp;pp</translation>
+    </message>
+    <message>
+        <source>End the run: the real robot stops (D,0,0) and the next Start is a new run from the start pose; the simulation pauses and resets</source>
+        <translation>Den Lauf beenden: der echte Roboter hält an (D,0,0) und der nächste Start beginnt einen neuen Lauf an der Startpose; die Simulation pausiert und wird zurückgesetzt</translation>
+    </message>
+    <message>
+        <source>Si&amp;mulated Khepera</source>
+        <translation>Si&amp;mulierter Khepera</translation>
+    </message>
+    <message>
+        <source>The network drives the simulated Khepera in the arena</source>
+        <translation>Das Netz steuert den simulierten Khepera in der Arena</translation>
+    </message>
+    <message>
+        <source>Re&amp;al Khepera</source>
+        <translation>Ech&amp;ter Khepera</translation>
+    </message>
+    <message>
+        <source>The network drives a real Khepera over its serial link (the last connection settings, or the connection dialog)</source>
+        <translation>Das Netz steuert einen echten Khepera über seine serielle Verbindung (die letzten Verbindungseinstellungen oder der Verbindungsdialog)</translation>
+    </message>
+    <message>
+        <source>&amp;Connection…</source>
+        <translation>&amp;Verbindung…</translation>
+    </message>
+    <message>
+        <source>Serial port and baud rate of the real Khepera</source>
+        <translation>Serielle Schnittstelle und Baudrate des echten Khepera</translation>
+    </message>
+    <message>
+        <source>&amp;Robot</source>
+        <translation>&amp;Roboter</translation>
+    </message>
+    <message>
+        <source>The network has unsaved changes. Save them first?</source>
+        <translation>Das Netz hat ungespeicherte Änderungen. Zuerst speichern?</translation>
+    </message>
+    <message>
+        <source>Unsaved world</source>
+        <translation>Ungespeicherte Welt</translation>
+    </message>
+    <message>
+        <source>The world has unsaved changes. Save them first?</source>
+        <translation>Die Welt hat ungespeicherte Änderungen. Zuerst speichern?</translation>
+    </message>
+    <message>
+        <source>Start or pause the real robot (Space); pausing stops its motors</source>
+        <translation>Den echten Roboter starten oder pausieren (Leertaste); die Pause hält seine Motoren an</translation>
+    </message>
+    <message>
+        <source>Simulated Khepera</source>
+        <translation>Simulierter Khepera</translation>
+    </message>
+    <message>
+        <source>Real Khepera: connected, %1 Hz, %2</source>
+        <translation>Echter Khepera: verbunden, %1 Hz, %2</translation>
+    </message>
+    <message>
+        <source>Real Khepera: connected, %1</source>
+        <translation>Echter Khepera: verbunden, %1</translation>
+    </message>
+    <message>
+        <source>Real Khepera: connecting to %1…</source>
+        <translation>Echter Khepera: verbinde mit %1…</translation>
+    </message>
+    <message>
+        <source>Real Khepera: disconnected</source>
+        <translation>Echter Khepera: getrennt</translation>
+    </message>
+    <message>
+        <source>Real Khepera: disconnected; error: %1</source>
+        <translation>Echter Khepera: getrennt; Fehler: %1</translation>
+    </message>
+    <message>
+        <source>; last error: %1</source>
+        <translation>; letzter Fehler: %1</translation>
+    </message>
+    <message>
+        <source>Collisions: not measured on the real robot</source>
+        <translation>Kollisionen: am echten Roboter nicht gemessen</translation>
     </message>
 </context>
 <context>
@@ -876,6 +1012,13 @@
     <message>
         <source>inverse</source>
         <translation>invers</translation>
+    </message>
+</context>
+<context>
+    <name>arbib::OdometryOverlay</name>
+    <message>
+        <source>real robot, estimated (odometry)</source>
+        <translation>echter Roboter, geschätzt (Odometrie)</translation>
     </message>
 </context>
 <context>
@@ -1087,6 +1230,86 @@ Ein Neuron ziehen, um es zu verschieben; Umschalt+Ziehen von einem Neuron zu ein
         <source>x %1 mm, y %2 mm, heading %3°</source>
         <translation>x %1 mm, y %2 mm, Richtung %3°</translation>
     </message>
+    <message>
+        <source>Robot</source>
+        <translation>Roboter</translation>
+    </message>
+    <message>
+        <source>Simulated</source>
+        <translation>Simuliert</translation>
+    </message>
+    <message>
+        <source>The simulated Khepera in the arena drives the plots and values</source>
+        <translation>Der simulierte Khepera in der Arena liefert die Diagramme und Werte</translation>
+    </message>
+    <message>
+        <source>Real Khepera</source>
+        <translation>Echter Khepera</translation>
+    </message>
+    <message>
+        <source>The network drives a real Khepera over its serial link</source>
+        <translation>Das Netz steuert einen echten Khepera über seine serielle Verbindung</translation>
+    </message>
+    <message>
+        <source>Connection…</source>
+        <translation>Verbindung…</translation>
+    </message>
+    <message>
+        <source>Serial port and baud rate of the real Khepera</source>
+        <translation>Serielle Schnittstelle und Baudrate des echten Khepera</translation>
+    </message>
+    <message>
+        <source>The speed command last sent to the real robot, in D units of 8 mm/s</source>
+        <translation>Der zuletzt an den echten Roboter gesendete Geschwindigkeitsbefehl, in D-Einheiten zu 8 mm/s</translation>
+    </message>
+    <message>
+        <source>no device chosen</source>
+        <translation>kein Gerät gewählt</translation>
+    </message>
+    <message>
+        <source>Connected: %1</source>
+        <translation>Verbunden: %1</translation>
+    </message>
+    <message>
+        <source>Connected: %1 (%2)</source>
+        <translation>Verbunden: %1 (%2)</translation>
+    </message>
+    <message>
+        <source>Connecting to %1…</source>
+        <translation>Verbinde mit %1…</translation>
+    </message>
+    <message>
+        <source>Disconnected (%1)</source>
+        <translation>Getrennt (%1)</translation>
+    </message>
+    <message>
+        <source>Loop: not running</source>
+        <translation>Regelschleife: läuft nicht</translation>
+    </message>
+    <message>
+        <source>Loop: paused (press Start to drive)</source>
+        <translation>Regelschleife: pausiert (Start drücken zum Fahren)</translation>
+    </message>
+    <message>
+        <source>Loop: running, measuring the rate…</source>
+        <translation>Regelschleife: läuft, Rate wird gemessen…</translation>
+    </message>
+    <message>
+        <source>Loop: %1 Hz</source>
+        <translation>Regelschleife: %1 Hz</translation>
+    </message>
+    <message>
+        <source>Last error: %1</source>
+        <translation>Letzter Fehler: %1</translation>
+    </message>
+    <message>
+        <source>Command: D,%1,%2</source>
+        <translation>Befehl: D,%1,%2</translation>
+    </message>
+    <message>
+        <source>Estimated (odometry): x %1 mm, y %2 mm, heading %3°</source>
+        <translation>Geschätzt (Odometrie): x %1 mm, y %2 mm, Richtung %3°</translation>
+    </message>
 </context>
 <context>
     <name>arbib::SynapseItem</name>
@@ -1224,12 +1447,32 @@ Ein Neuron ziehen, um es zu verschieben; Umschalt+Ziehen von einem Neuron zu ein
         <translation>N</translation>
     </message>
     <message>
-        <source>With --evolve: print generations per second and the event loop's worst delay, then quit.</source>
+        <source>With --evolve: print generations per second and the event loop&apos;s worst delay, then quit.</source>
         <translation>Mit --evolve: Generationen je Sekunde und die größte Verzögerung der Ereignisschleife ausgeben, dann beenden.</translation>
     </message>
     <message>
         <source>No example network</source>
         <translation>Kein Beispielnetz</translation>
+    </message>
+    <message>
+        <source>Drive a real Khepera on this serial device (serial:/dev/ttyUSB0, serial:/tmp/khepera).</source>
+        <translation>Einen echten Khepera an diesem seriellen Gerät steuern (serial:/dev/ttyUSB0, serial:/tmp/khepera).</translation>
+    </message>
+    <message>
+        <source>serial:DEVICE</source>
+        <translation>serial:GERÄT</translation>
+    </message>
+    <message>
+        <source>Baud rate of --robot (9600, 19200, 38400, 57600, 115200).</source>
+        <translation>Baudrate von --robot (9600, 19200, 38400, 57600, 115200).</translation>
+    </message>
+    <message>
+        <source>B</source>
+        <translation>B</translation>
+    </message>
+    <message>
+        <source>--robot needs serial:DEVICE and --baud one of 9600, 19200, 38400, 57600, 115200.</source>
+        <translation>--robot braucht serial:GERÄT und als --baud einen der Werte 9600, 19200, 38400, 57600, 115200.</translation>
     </message>
 </context>
 </TS>

@@ -1,10 +1,62 @@
-<?xml version='1.0' encoding='utf-8'?>
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
 <TS version="2.1" language="fr_FR">
 <context>
     <name>arbib::ArenaView</name>
     <message>
         <source>Wheel: zoom. Drag: pan. Double-click: fit to window.</source>
         <translation>Molette : zoom. Glisser : défiler. Double-clic : ajuster à la fenêtre.</translation>
+    </message>
+</context>
+<context>
+    <name>arbib::ConnectionDialog</name>
+    <message>
+        <source>Real Khepera Connection</source>
+        <translation>Connexion au Khepera réel</translation>
+    </message>
+    <message>
+        <source>The serial port of the Khepera (mode 3 of the robot&apos;s mode switch), or any device path, such as a pseudo-terminal made by &lt;tt&gt;arbib emulate --link /tmp/khepera&lt;/tt&gt;.</source>
+        <translation>Le port série du Khepera (mode 3 du sélecteur de mode du robot), ou tout chemin de périphérique, par exemple un pseudo-terminal créé par &lt;tt&gt;arbib emulate --link /tmp/khepera&lt;/tt&gt;.</translation>
+    </message>
+    <message>
+        <source>Pick a listed serial port or type a device path</source>
+        <translation>Choisissez un port série de la liste ou tapez un chemin de périphérique</translation>
+    </message>
+    <message>
+        <source>Refresh</source>
+        <translation>Actualiser</translation>
+    </message>
+    <message>
+        <source>List the serial ports again</source>
+        <translation>Relister les ports série</translation>
+    </message>
+    <message>
+        <source>&amp;Port:</source>
+        <translation>&amp;Port :</translation>
+    </message>
+    <message>
+        <source>%1 (default)</source>
+        <translation>%1 (par défaut)</translation>
+    </message>
+    <message>
+        <source>&amp;Baud rate:</source>
+        <translation>&amp;Débit (bauds) :</translation>
+    </message>
+    <message>
+        <source>&amp;Test</source>
+        <translation>&amp;Tester</translation>
+    </message>
+    <message>
+        <source>Open the port, ask the robot for its version (B) and close</source>
+        <translation>Ouvrir le port, demander sa version au robot (B) et refermer</translation>
+    </message>
+    <message>
+        <source>The robot answered: %1</source>
+        <translation>Le robot a répondu : %1</translation>
+    </message>
+    <message>
+        <source>Asking %1 for its version…</source>
+        <translation>Demande de la version à %1…</translation>
     </message>
 </context>
 <context>
@@ -95,7 +147,7 @@
         <translation>Suivre le meilleur</translation>
     </message>
     <message>
-        <source>Each generation's best network drives the robot in the arena</source>
+        <source>Each generation&apos;s best network drives the robot in the arena</source>
         <translation>Le meilleur réseau de chaque génération pilote le robot dans l’arène</translation>
     </message>
     <message>
@@ -279,7 +331,7 @@
         <translation>Terminé ; les fichiers sont dans %1</translation>
     </message>
     <message>
-        <source>Stopped; "Resume a Job…" continues it from %1</source>
+        <source>Stopped; &quot;Resume a Job…&quot; continues it from %1</source>
         <translation>Arrêtée ; « Reprendre une tâche… » la poursuit depuis %1</translation>
     </message>
     <message>
@@ -689,16 +741,100 @@
         <translation>Réseau non enregistré</translation>
     </message>
     <message>
-        <source>The network has unsaved changes. Save them before quitting?</source>
-        <translation>Le réseau a des modifications non enregistrées. Les enregistrer avant de quitter ?</translation>
-    </message>
-    <message>
         <source>About ARBIB Workbench</source>
         <translation>À propos d’ARBIB Workbench</translation>
     </message>
     <message>
-        <source>&lt;p&gt;&lt;b&gt;ARBIB Workbench&lt;/b&gt; %1&lt;/p&gt;&lt;p&gt;Evolves, runs and shows spiking nervous systems for a simulated Khepera robot, after French &amp;amp; Damper, GECCO 2001, in the spirit of Michel's Khepera Simulator.&lt;/p&gt;</source>
+        <source>&lt;p&gt;&lt;b&gt;ARBIB Workbench&lt;/b&gt; %1&lt;/p&gt;&lt;p&gt;Evolves, runs and shows spiking nervous systems for a simulated Khepera robot, after French &amp;amp; Damper, GECCO 2001, in the spirit of Michel&apos;s Khepera Simulator.&lt;/p&gt;</source>
         <translation>&lt;p&gt;&lt;b&gt;ARBIB Workbench&lt;/b&gt; %1&lt;/p&gt;&lt;p&gt;Fait évoluer, exécute et montre des systèmes nerveux de neurones impulsionnels pour un robot Khepera simulé, d’après French &amp;amp; Damper, GECCO 2001, dans l’esprit du Khepera Simulator de Michel.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>Real Khepera: %1</source>
+        <translation>Khepera réel : %1</translation>
+    </message>
+    <message>
+        <source>St&amp;op</source>
+        <translation>&amp;Arrêter</translation>
+    </message>
+    <message>
+        <source>End the run: the real robot stops (D,0,0) and the next Start is a new run from the start pose; the simulation pauses and resets</source>
+        <translation>Terminer l'essai : le robot réel s'arrête (D,0,0) et le prochain Démarrer commence un nouvel essai depuis la pose de départ ; la simulation se met en pause et revient au départ</translation>
+    </message>
+    <message>
+        <source>Si&amp;mulated Khepera</source>
+        <translation>Khepera si&amp;mulé</translation>
+    </message>
+    <message>
+        <source>The network drives the simulated Khepera in the arena</source>
+        <translation>Le réseau pilote le Khepera simulé dans l'arène</translation>
+    </message>
+    <message>
+        <source>Re&amp;al Khepera</source>
+        <translation>Khepera ré&amp;el</translation>
+    </message>
+    <message>
+        <source>The network drives a real Khepera over its serial link (the last connection settings, or the connection dialog)</source>
+        <translation>Le réseau pilote un Khepera réel par sa liaison série (derniers réglages de connexion, ou la boîte de dialogue de connexion)</translation>
+    </message>
+    <message>
+        <source>&amp;Connection…</source>
+        <translation>&amp;Connexion…</translation>
+    </message>
+    <message>
+        <source>Serial port and baud rate of the real Khepera</source>
+        <translation>Port série et débit du Khepera réel</translation>
+    </message>
+    <message>
+        <source>&amp;Robot</source>
+        <translation>&amp;Robot</translation>
+    </message>
+    <message>
+        <source>The network has unsaved changes. Save them first?</source>
+        <translation>Le réseau a des modifications non enregistrées. Les enregistrer d'abord ?</translation>
+    </message>
+    <message>
+        <source>Unsaved world</source>
+        <translation>Monde non enregistré</translation>
+    </message>
+    <message>
+        <source>The world has unsaved changes. Save them first?</source>
+        <translation>Le monde a des modifications non enregistrées. Les enregistrer d'abord ?</translation>
+    </message>
+    <message>
+        <source>Start or pause the real robot (Space); pausing stops its motors</source>
+        <translation>Démarrer ou mettre en pause le robot réel (Espace) ; la pause arrête ses moteurs</translation>
+    </message>
+    <message>
+        <source>Simulated Khepera</source>
+        <translation>Khepera simulé</translation>
+    </message>
+    <message>
+        <source>Real Khepera: connected, %1 Hz, %2</source>
+        <translation>Khepera réel : connecté, %1 Hz, %2</translation>
+    </message>
+    <message>
+        <source>Real Khepera: connected, %1</source>
+        <translation>Khepera réel : connecté, %1</translation>
+    </message>
+    <message>
+        <source>Real Khepera: connecting to %1…</source>
+        <translation>Khepera réel : connexion à %1…</translation>
+    </message>
+    <message>
+        <source>Real Khepera: disconnected</source>
+        <translation>Khepera réel : déconnecté</translation>
+    </message>
+    <message>
+        <source>Real Khepera: disconnected; error: %1</source>
+        <translation>Khepera réel : déconnecté ; erreur : %1</translation>
+    </message>
+    <message>
+        <source>; last error: %1</source>
+        <translation> ; dernière erreur : %1</translation>
+    </message>
+    <message>
+        <source>Collisions: not measured on the real robot</source>
+        <translation>Collisions : non mesurées sur le robot réel</translation>
     </message>
 </context>
 <context>
@@ -876,6 +1012,13 @@
     <message>
         <source>inverse</source>
         <translation>inverse</translation>
+    </message>
+</context>
+<context>
+    <name>arbib::OdometryOverlay</name>
+    <message>
+        <source>real robot, estimated (odometry)</source>
+        <translation>robot réel, estimé (odométrie)</translation>
     </message>
 </context>
 <context>
@@ -1087,6 +1230,86 @@ Glissez un neurone pour le déplacer ; Maj+glisser d’un neurone à un autre (o
         <source>x %1 mm, y %2 mm, heading %3°</source>
         <translation>x %1 mm, y %2 mm, cap %3°</translation>
     </message>
+    <message>
+        <source>Robot</source>
+        <translation>Robot</translation>
+    </message>
+    <message>
+        <source>Simulated</source>
+        <translation>Simulé</translation>
+    </message>
+    <message>
+        <source>The simulated Khepera in the arena drives the plots and values</source>
+        <translation>Le Khepera simulé de l'arène alimente les courbes et les valeurs</translation>
+    </message>
+    <message>
+        <source>Real Khepera</source>
+        <translation>Khepera réel</translation>
+    </message>
+    <message>
+        <source>The network drives a real Khepera over its serial link</source>
+        <translation>Le réseau pilote un Khepera réel par sa liaison série</translation>
+    </message>
+    <message>
+        <source>Connection…</source>
+        <translation>Connexion…</translation>
+    </message>
+    <message>
+        <source>Serial port and baud rate of the real Khepera</source>
+        <translation>Port série et débit du Khepera réel</translation>
+    </message>
+    <message>
+        <source>The speed command last sent to the real robot, in D units of 8 mm/s</source>
+        <translation>La dernière commande de vitesse envoyée au robot réel, en unités D de 8 mm/s</translation>
+    </message>
+    <message>
+        <source>no device chosen</source>
+        <translation>aucun périphérique choisi</translation>
+    </message>
+    <message>
+        <source>Connected: %1</source>
+        <translation>Connecté : %1</translation>
+    </message>
+    <message>
+        <source>Connected: %1 (%2)</source>
+        <translation>Connecté : %1 (%2)</translation>
+    </message>
+    <message>
+        <source>Connecting to %1…</source>
+        <translation>Connexion à %1…</translation>
+    </message>
+    <message>
+        <source>Disconnected (%1)</source>
+        <translation>Déconnecté (%1)</translation>
+    </message>
+    <message>
+        <source>Loop: not running</source>
+        <translation>Boucle : arrêtée</translation>
+    </message>
+    <message>
+        <source>Loop: paused (press Start to drive)</source>
+        <translation>Boucle : en pause (Démarrer pour piloter)</translation>
+    </message>
+    <message>
+        <source>Loop: running, measuring the rate…</source>
+        <translation>Boucle : en marche, mesure de la fréquence…</translation>
+    </message>
+    <message>
+        <source>Loop: %1 Hz</source>
+        <translation>Boucle : %1 Hz</translation>
+    </message>
+    <message>
+        <source>Last error: %1</source>
+        <translation>Dernière erreur : %1</translation>
+    </message>
+    <message>
+        <source>Command: D,%1,%2</source>
+        <translation>Commande : D,%1,%2</translation>
+    </message>
+    <message>
+        <source>Estimated (odometry): x %1 mm, y %2 mm, heading %3°</source>
+        <translation>Estimé (odométrie) : x %1 mm, y %2 mm, cap %3°</translation>
+    </message>
 </context>
 <context>
     <name>arbib::SynapseItem</name>
@@ -1224,12 +1447,32 @@ Glissez un neurone pour le déplacer ; Maj+glisser d’un neurone à un autre (o
         <translation>N</translation>
     </message>
     <message>
-        <source>With --evolve: print generations per second and the event loop's worst delay, then quit.</source>
+        <source>With --evolve: print generations per second and the event loop&apos;s worst delay, then quit.</source>
         <translation>Avec --evolve : afficher les générations par seconde et le pire retard de la boucle d’événements, puis quitter.</translation>
     </message>
     <message>
         <source>No example network</source>
         <translation>Pas de réseau d’exemple</translation>
+    </message>
+    <message>
+        <source>Drive a real Khepera on this serial device (serial:/dev/ttyUSB0, serial:/tmp/khepera).</source>
+        <translation>Piloter un Khepera réel sur ce périphérique série (serial:/dev/ttyUSB0, serial:/tmp/khepera).</translation>
+    </message>
+    <message>
+        <source>serial:DEVICE</source>
+        <translation>serial:PÉRIPHÉRIQUE</translation>
+    </message>
+    <message>
+        <source>Baud rate of --robot (9600, 19200, 38400, 57600, 115200).</source>
+        <translation>Débit de --robot (9600, 19200, 38400, 57600, 115200).</translation>
+    </message>
+    <message>
+        <source>B</source>
+        <translation>B</translation>
+    </message>
+    <message>
+        <source>--robot needs serial:DEVICE and --baud one of 9600, 19200, 38400, 57600, 115200.</source>
+        <translation>--robot demande serial:PÉRIPHÉRIQUE et un --baud parmi 9600, 19200, 38400, 57600, 115200.</translation>
     </message>
 </context>
 </TS>

@@ -14,6 +14,9 @@ target_sources(arbib-widgets PRIVATE
   evolution/EvolutionPanel.cpp evolution/EvolutionPanel.h
   evolution/EvolutionWorker.cpp evolution/EvolutionWorker.h
   figures/Figures.cpp figures/Figures.h
+  link/ConnectionDialog.cpp link/ConnectionDialog.h
+  link/OdometryOverlay.cpp link/OdometryOverlay.h
+  link/RealRobotRunner.cpp link/RealRobotRunner.h
   mainwindow/MainWindow.cpp mainwindow/MainWindow.h
   network/DiagramExport.cpp network/DiagramExport.h
   network/DiagramItems.cpp network/DiagramItems.h

@@ -1,9 +1,12 @@
 // arbib-workbench [--network FILE] [--world NAME|FILE] [--paused] [--language CODE]
+//                 [--robot serial:DEVICE [--baud B]]
 //                 [--evolve CONFIG --out DIR [--threads N] [--measure]]
 // Opens the workbench on the default world with the example network of Figure 2 (built in as a
 // resource) and runs it; the options replace either and may keep it paused. --evolve starts an
 // evolution job at once (as `arbib evolve --config CONFIG --out DIR`); with --measure the
 // workbench prints the job's throughput and the event loop's worst delay and quits at the end.
+// --robot serial:DEVICE drives a real Khepera on DEVICE (a port or a pty such as the one
+// `arbib emulate --link /tmp/khepera` makes) instead of the simulated one.
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QFile>
@@ -110,6 +113,18 @@ int main(int argc, char* argv[]) {
         QStringLiteral("measure"),
         QApplication::translate("main", "With --evolve: print generations per second and the "
                                         "event loop's worst delay, then quit."));
+    const QCommandLineOption robotOption(
+        QStringLiteral("robot"),
+        QApplication::translate("main", "Drive a real Khepera on this serial device "
+                                        "(serial:/dev/ttyUSB0, serial:/tmp/khepera)."),
+        QApplication::translate("main", "serial:DEVICE"));
+    const QCommandLineOption baudOption(
+        QStringLiteral("baud"),
+        QApplication::translate("main",
+                                "Baud rate of --robot (9600, 19200, 38400, 57600, 115200)."),
+        QApplication::translate("main", "B"), QStringLiteral("38400"));
+    parser.addOption(robotOption);
+    parser.addOption(baudOption);
     parser.addOption(networkOption);
     parser.addOption(worldOption);
     parser.addOption(pausedOption);
@@ -119,6 +134,19 @@ int main(int argc, char* argv[]) {
     parser.addOption(threadsOption);
     parser.addOption(measureOption);
     parser.process(app);
+    arbib::RobotConnectionSettings robot;
+    if (parser.isSet(robotOption)) {
+        const QString spec = parser.value(robotOption);
+        robot.device = spec.startsWith(QStringLiteral("serial:")) ? spec.mid(7) : spec;
+        robot.baudRate = parser.value(baudOption).toInt();
+        if (robot.device.isEmpty() || !arbib::SerialLink::isSupportedBaudRate(robot.baudRate)) {
+            std::fprintf(stderr, "%s\n",
+                         qPrintable(QApplication::translate(
+                             "main", "--robot needs serial:DEVICE and --baud one of 9600, 19200, "
+                                     "38400, 57600, 115200.")));
+            return 2;
+        }
+    }
 
     arbib::World world;
     try {
@@ -142,6 +170,12 @@ int main(int argc, char* argv[]) {
         window.openWorld(parser.value(worldOption));
     if (ownNetwork)
         window.openNetwork(parser.value(networkOption));
+    // A real robot waits for the chosen world and network (its odometry starts at the world's
+    // start pose), then starts unless --paused, like the simulation.
+    if (!robot.device.isEmpty()) {
+        window.useRealRobot(robot);
+        window.setRunning(!parser.isSet(pausedOption));
+    }
     if (!problem.isEmpty())
         QMessageBox::warning(&window, QApplication::translate("main", "No example network"),
                              problem);

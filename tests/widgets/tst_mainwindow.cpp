@@ -1,18 +1,31 @@
 // The first workbench window runs a network in a built-in world: stepping advances the step
 // counter the user sees, the timer drives the run, Reset returns to step 0, and a new world
-// resets the run.
+// resets the run. Unsaved networks and worlds are not thrown away without asking, and the
+// default layout at 1600 x 1000 needs no horizontal scrolling.
+#include <qcustomplot.h>
+#include <QAction>
 #include <QComboBox>
+#include <QDockWidget>
 #include <QImage>
 #include <QLabel>
 #include <QRegularExpression>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSet>
+#include <QStandardPaths>
 #include <QTest>
+#include <QUndoStack>
 
 #include "arena/ArenaView.h"
 #include "mainwindow/MainWindow.h"
+#include "network/NetworkDocument.h"
+#include "network/NetworkEditor.h"
+#include "plots/LivePlots.h"
 #include "robot/RobotPanel.h"
 #include "sim/SimulationRunner.h"
 #include "world/BuiltinWorlds.h"
+#include "world/WorldCommands.h"
+#include "world/WorldDocument.h"
 
 using namespace arbib;
 
@@ -69,12 +82,167 @@ int shownStep(const MainWindow& w) {
 class TestMainWindow : public QObject {
     Q_OBJECT
 private slots:
+    void initTestCase();
     void startsAtStepZero();
     void stepsAdvanceTheCounterAndMoveTheRobot();
     void timerRunsAndResetReturnsToZero();
     void choosingAWorldResets();
     void grabIsNotBlank();
+    void asksBeforeDiscardingAnUnsavedNetwork();
+    void asksBeforeDiscardingAnUnsavedWorld();
+    void asksBeforeQuittingWithUnsavedWork();
+    void defaultLayoutNeedsNoHorizontalScrolling();
 };
+
+namespace {
+
+/// Records every "unsaved changes" question and gives a fixed answer.
+struct Prompt {
+    MainWindow::UnsavedAnswer answer = MainWindow::UnsavedAnswer::Cancel;
+    QStringList titles;
+    void install(MainWindow& w) {
+        w.setUnsavedPrompt([this](const QString& title, const QString&) {
+            titles << title;
+            return answer;
+        });
+    }
+};
+
+void addBrick(MainWindow& w) {
+    WorldObject brick;
+    brick.kind = ObjectKind::Brick;
+    brick.x = 0.5;
+    brick.y = 0.5;
+    w.worldDocument().undoStack()->push(new AddObjectCommand(&w.worldDocument(), brick));
+}
+
+}  // namespace
+
+void TestMainWindow::asksBeforeDiscardingAnUnsavedNetwork() {
+    MainWindow w(builtinWorld(QStringLiteral("arena")), avoider());
+    Prompt prompt;
+    prompt.install(w);
+    QAction* newNetwork = w.networkEditor().newAction();
+    auto* open = w.findChild<QAction*>(QStringLiteral("openNetworkAction"));
+
+    // Nothing edited: no question.
+    newNetwork->trigger();
+    QVERIFY(prompt.titles.isEmpty());
+    QCOMPARE(w.networkDocument().network().neurons().size(), std::size_t{4});
+
+    Neuron inter;
+    inter.kind = NeuronKind::Inter;
+    w.networkEditor().addNeuron(inter);
+    QVERIFY(w.networkDocument().isModified());
+    QVERIFY(w.windowTitle().endsWith(QStringLiteral("*")));
+    newNetwork->trigger();  // Cancel keeps the edit
+    QCOMPARE(prompt.titles, QStringList{QStringLiteral("Unsaved network")});
+    QCOMPARE(w.networkDocument().network().neurons().size(), std::size_t{5});
+    open->trigger();  // Cancel: no file dialog, the edit stays
+    QCOMPARE(prompt.titles.size(), 2);
+    QCOMPARE(w.networkDocument().network().neurons().size(), std::size_t{5});
+
+    prompt.answer = MainWindow::UnsavedAnswer::Discard;
+    newNetwork->trigger();
+    QCOMPARE(prompt.titles.size(), 3);
+    QCOMPARE(w.networkDocument().network().neurons().size(), std::size_t{4});
+    QVERIFY(!w.networkDocument().isModified());
+}
+
+void TestMainWindow::asksBeforeDiscardingAnUnsavedWorld() {
+    MainWindow w(builtinWorld(QStringLiteral("arena")), avoider());
+    Prompt prompt;
+    prompt.install(w);
+    auto* newWorld = w.findChild<QAction*>(QStringLiteral("newWorldAction"));
+    auto* open = w.findChild<QAction*>(QStringLiteral("openWorldAction"));
+    auto* box = w.findChild<QComboBox*>(QStringLiteral("worldBox"));
+    const std::size_t objects = w.worldDocument().world().objects.size();
+
+    addBrick(w);
+    QVERIFY(w.isWorldModified());
+    QVERIFY(w.windowTitle().contains(QStringLiteral("arena *")));
+    newWorld->trigger();
+    QCOMPARE(prompt.titles, QStringList{QStringLiteral("Unsaved world")});
+    QCOMPARE(w.worldDocument().world().objects.size(), objects + 1);
+    open->trigger();  // Cancel: no file dialog
+    QCOMPARE(prompt.titles.size(), 2);
+    const int lamps = box->findData(QStringLiteral("lamps"));
+    QVERIFY(lamps >= 0);
+    box->setCurrentIndex(lamps);
+    emit box->activated(lamps);  // as if chosen with the mouse
+    QCOMPARE(prompt.titles.size(), 3);
+    QCOMPARE(w.worldDocument().world().objects.size(), objects + 1);
+    QCOMPARE(box->currentText(), QStringLiteral("arena"));
+
+    prompt.answer = MainWindow::UnsavedAnswer::Discard;
+    emit box->activated(lamps);
+    QCOMPARE(prompt.titles.size(), 4);
+    QCOMPARE(w.runner().simulation().world().name, builtinWorld(QStringLiteral("lamps")).name);
+    QVERIFY(!w.isWorldModified());
+    newWorld->trigger();  // nothing edited since: no question
+    QCOMPARE(prompt.titles.size(), 4);
+}
+
+void TestMainWindow::asksBeforeQuittingWithUnsavedWork() {
+    MainWindow w(builtinWorld(QStringLiteral("arena")), avoider());
+    Prompt prompt;
+    prompt.install(w);
+    w.show();
+    addBrick(w);
+    QVERIFY(!w.close());
+    QVERIFY(w.isVisible());
+    QCOMPARE(prompt.titles, QStringList{QStringLiteral("Unsaved world")});
+    prompt.answer = MainWindow::UnsavedAnswer::Discard;
+    QVERIFY(w.close());
+    QCOMPARE(prompt.titles.size(), 2);
+}
+
+void TestMainWindow::defaultLayoutNeedsNoHorizontalScrolling() {
+    MainWindow w(builtinWorld(QStringLiteral("arena")), avoider());
+    w.resize(1600, 1000);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    for (int i = 0; i < 5; ++i) w.stepOnce();
+    auto checkScrollAreas = [&w](const char* when) {
+        for (QScrollArea* area : w.findChildren<QScrollArea*>()) {
+            if (!area->isVisible())
+                continue;
+            QVERIFY2(area->horizontalScrollBar()->maximum() == 0,
+                     qPrintable(QStringLiteral("%1 scrolls sideways by %2 px %3")
+                                    .arg(area->objectName().isEmpty()
+                                             ? QString::fromLatin1(
+                                                   area->widget()->metaObject()->className())
+                                             : area->objectName())
+                                    .arg(area->horizontalScrollBar()->maximum())
+                                    .arg(QString::fromLatin1(when))));
+        }
+    };
+    QTest::qWait(50);
+    checkScrollAreas("at start");
+    // With a neuron selected the property panel shows its longest form.
+    w.networkEditor().addNeuron(Neuron{});
+    QTest::qWait(50);
+    checkScrollAreas("with a neuron selected");
+    w.useRealRobot(RobotConnectionSettings{});  // the panel's link status lines
+    QTest::qWait(50);
+    checkScrollAreas("in Real mode");
+    w.setRealMode(false);
+
+    // The arena keeps a real share of the window, and the plots are tall enough that every
+    // neuron of the raster has its label and the potentials' legend is clear of the data.
+    QVERIFY2(w.arenaView().width() >= 500 && w.arenaView().height() >= 450,
+             qPrintable(
+                 QStringLiteral("%1 x %2").arg(w.arenaView().width()).arg(w.arenaView().height())));
+    QCOMPARE(w.livePlots().rasterLabelEvery(), 1);
+    QCustomPlot* traces = w.livePlots().tracePlot();
+    traces->replot();
+    QVERIFY(!traces->legend->outerRect().intersects(traces->axisRect()->rect()));
+}
+
+void TestMainWindow::initTestCase() {
+    // Settings the window writes (the real robot's connection) go to a throw-away location.
+    QStandardPaths::setTestModeEnabled(true);
+}
 
 void TestMainWindow::startsAtStepZero() {
     MainWindow w(builtinWorld(QStringLiteral("arena")), avoider());

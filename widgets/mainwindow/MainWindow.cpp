@@ -13,6 +13,7 @@
 #include <QMessageBox>
 #include <QScreen>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSettings>
 #include <QStatusBar>
 #include <QStyle>
@@ -22,6 +23,7 @@
 
 #include "arena/ArenaView.h"
 #include "evolution/EvolutionPanel.h"
+#include "link/OdometryOverlay.h"
 #include "network/DiagramScene.h"
 #include "network/NetworkDocument.h"
 #include "network/NetworkEditor.h"
@@ -39,6 +41,8 @@ namespace arbib {
 namespace {
 constexpr int kMaxRecent = 8;
 constexpr int kWatchIntervalMs = 4000;
+// Bumped when the default dock arrangement changes, so an old saved layout is not restored.
+constexpr int kLayoutVersion = 2;
 const QString kRecentNetworks = QStringLiteral("recent/networks");
 const QString kRecentWorlds = QStringLiteral("recent/worlds");
 }  // namespace
@@ -50,9 +54,28 @@ MainWindow::MainWindow(const World& world, const Network& network, QWidget* pare
       panel_(new RobotPanel),
       netDoc_(new NetworkDocument(this)),
       worldDoc_(new WorldDocument(this)),
-      undoGroup_(new QUndoGroup(this)) {
+      undoGroup_(new QUndoGroup(this)),
+      real_(new RealRobotRunner(network, this)) {
     setObjectName(QStringLiteral("MainWindow"));
     setCentralWidget(arena_);
+    overlay_ = new OdometryOverlay(arena_);
+    simNetwork_ = network;
+    real_->setStart(world.robotStart);
+    unsavedPrompt_ = [this](const QString& title, const QString& text) {
+        const auto answer = QMessageBox::question(
+            this, title, text, QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel,
+            QMessageBox::Save);
+        return answer == QMessageBox::Save      ? UnsavedAnswer::Save
+               : answer == QMessageBox::Discard ? UnsavedAnswer::Discard
+                                                : UnsavedAnswer::Cancel;
+    };
+    connectionPrompt_ = [this](RobotConnectionSettings* settings) {
+        ConnectionDialog dialog(*settings, this);
+        if (dialog.exec() != QDialog::Accepted)
+            return false;
+        *settings = dialog.settings();
+        return true;
+    };
     setDockNestingEnabled(true);
     arena_->setWorld(runner_->simulation().world());
     worldName_ = world.name;
@@ -74,7 +97,22 @@ MainWindow::MainWindow(const World& world, const Network& network, QWidget* pare
 
     connect(runner_, &SimulationRunner::snapshotReady, this, &MainWindow::showSnapshot);
     connect(runner_, &SimulationRunner::activityReady, this, &MainWindow::showActivity);
-    connect(runner_, &SimulationRunner::runningChanged, this, &MainWindow::runningChanged);
+    connect(runner_, &SimulationRunner::runningChanged, this, [this](bool running) {
+        if (!realMode_)
+            showRunning(running);
+    });
+    connect(real_, &RealRobotRunner::snapshotReady, this, &MainWindow::showRealSnapshot);
+    connect(real_, &RealRobotRunner::activityReady, this, [this](const ActivityFrame& frame) {
+        if (realMode_)
+            feedActivity(frame);
+    });
+    connect(real_, &RealRobotRunner::statusChanged, this, &MainWindow::showRealStatus);
+    connect(real_, &RealRobotRunner::runningChanged, this, [this](bool running) {
+        if (realMode_)
+            showRunning(running);
+    });
+    connect(panel_, &RobotPanel::realModeRequested, this, &MainWindow::setRealMode);
+    connect(panel_, &RobotPanel::connectionDialogRequested, this, &MainWindow::editConnection);
     connect(runner_, &SimulationRunner::worldChanged, this, &MainWindow::showWorld);
     connect(netDoc_, &NetworkDocument::networkChanged, this, [this](NetworkDocument::Change c) {
         if (c != NetworkDocument::Change::Layout)
@@ -93,6 +131,11 @@ MainWindow::MainWindow(const World& world, const Network& network, QWidget* pare
     connect(worldDoc_, &WorldDocument::objectsEdited, runner_, &SimulationRunner::editWorld);
     connect(worldDoc_, &WorldDocument::robotStartEdited, runner_, &SimulationRunner::setPose);
     connect(worldDoc_, &WorldDocument::replaced, runner_, &SimulationRunner::setWorld);
+    // The real robot's odometry starts at the world's start pose.
+    connect(worldDoc_, &WorldDocument::replaced, real_,
+            [this](const World& w) { real_->setStart(w.robotStart); });
+    connect(worldDoc_, &WorldDocument::robotStartEdited, real_, &RealRobotRunner::setStart);
+    connect(worldDoc_->undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
     connect(evolution_, &EvolutionPanel::watchBest, this, &MainWindow::watchEvolutionBest);
     watchTimer_.setInterval(kWatchIntervalMs);
     connect(&watchTimer_, &QTimer::timeout, this, &MainWindow::applyPendingBest);
@@ -106,7 +149,9 @@ MainWindow::MainWindow(const World& world, const Network& network, QWidget* pare
         worldBox_->setCurrentIndex(worldBox_->count() - 1);
     }
     showSnapshot(runner_->snapshot());
-    runningChanged(false);
+    showRunning(false);
+    showRealStatus(real_->status());
+    updateModeActions();
     updateTitle();
     resize(1400, 900);
     netEditor_->fitDiagram();
@@ -117,6 +162,8 @@ MainWindow::~MainWindow() {
     // their last signals must not reach the members already gone.
     disconnect(netDoc_->undoStack(), nullptr, this, nullptr);
     disconnect(worldDoc_->undoStack(), nullptr, this, nullptr);
+    disconnect(real_, nullptr, this, nullptr);
+    disconnect(panel_, nullptr, this, nullptr);
 }
 
 void MainWindow::createActions() {
@@ -138,13 +185,40 @@ void MainWindow::createActions() {
         tr("Robot back to the start, network at rest, counters to zero (Ctrl+R)"));
     connect(resetAction_, &QAction::triggered, this, &MainWindow::reset);
 
+    stopAction_ = new QAction(st->standardIcon(QStyle::SP_MediaStop), tr("St&op"), this);
+    stopAction_->setObjectName(QStringLiteral("stopAction"));
+    stopAction_->setToolTip(
+        tr("End the run: the real robot stops (D,0,0) and the next Start is a new run from the "
+           "start pose; the simulation pauses and resets"));
+    connect(stopAction_, &QAction::triggered, this, &MainWindow::stopRun);
+
+    auto* modeGroup = new QActionGroup(this);
+    simModeAction_ = new QAction(tr("Si&mulated Khepera"), modeGroup);
+    simModeAction_->setObjectName(QStringLiteral("simulatedModeAction"));
+    simModeAction_->setCheckable(true);
+    simModeAction_->setToolTip(tr("The network drives the simulated Khepera in the arena"));
+    realModeAction_ = new QAction(tr("Re&al Khepera"), modeGroup);
+    realModeAction_->setObjectName(QStringLiteral("realModeAction"));
+    realModeAction_->setCheckable(true);
+    realModeAction_->setToolTip(
+        tr("The network drives a real Khepera over its serial link (the last connection "
+           "settings, or the connection dialog)"));
+    connect(simModeAction_, &QAction::triggered, this, [this] { setRealMode(false); });
+    connect(realModeAction_, &QAction::triggered, this, [this] { setRealMode(true); });
+    connectionAction_ = new QAction(tr("&Connection…"), this);
+    connectionAction_->setObjectName(QStringLiteral("connectionAction"));
+    connectionAction_->setToolTip(tr("Serial port and baud rate of the real Khepera"));
+    connect(connectionAction_, &QAction::triggered, this, &MainWindow::editConnection);
+
     openNetworkAction_ =
         new QAction(st->standardIcon(QStyle::SP_DialogOpenButton), tr("Open &Network..."), this);
+    openNetworkAction_->setObjectName(QStringLiteral("openNetworkAction"));
     openNetworkAction_->setShortcut(QKeySequence::Open);
     connect(openNetworkAction_, &QAction::triggered, this, &MainWindow::chooseNetworkFile);
 
     openWorldAction_ =
         new QAction(st->standardIcon(QStyle::SP_DirOpenIcon), tr("Open &World..."), this);
+    openWorldAction_->setObjectName(QStringLiteral("openWorldAction"));
     openWorldAction_->setShortcut(Qt::CTRL | Qt::SHIFT | Qt::Key_O);
     openWorldAction_->setToolTip(
         tr("Open an ARBIB world (.json) or import a Khepera Simulator "
@@ -170,6 +244,13 @@ void MainWindow::createActions() {
     trailAction_->setChecked(true);
     connect(trailAction_, &QAction::toggled, arena_, &ArenaView::setTrailVisible);
 
+    // New Network asks before discarding unsaved edits, like Open.
+    disconnect(netEditor_->newAction(), &QAction::triggered, netEditor_, nullptr);
+    connect(netEditor_->newAction(), &QAction::triggered, this, [this] {
+        if (maybeSaveNetwork())
+            netEditor_->newNetwork();
+    });
+
     QMenu* file = menuBar()->addMenu(tr("&File"));
     file->addAction(netEditor_->newAction());
     file->addAction(openNetworkAction_);
@@ -178,6 +259,7 @@ void MainWindow::createActions() {
     file->addAction(netEditor_->exportAction());
     file->addSeparator();
     auto* newWorldAction = file->addAction(tr("New &World"));
+    newWorldAction->setObjectName(QStringLiteral("newWorldAction"));
     connect(newWorldAction, &QAction::triggered, this, &MainWindow::newWorld);
     file->addAction(openWorldAction_);
     auto* saveWorldAction = file->addAction(tr("Save World"));
@@ -205,6 +287,14 @@ void MainWindow::createActions() {
     sim->addAction(runAction_);
     sim->addAction(stepAction_);
     sim->addAction(resetAction_);
+    sim->addAction(stopAction_);
+
+    QMenu* robot = menuBar()->addMenu(tr("&Robot"));
+    robot->setObjectName(QStringLiteral("robotMenu"));
+    robot->addAction(simModeAction_);
+    robot->addAction(realModeAction_);
+    robot->addSeparator();
+    robot->addAction(connectionAction_);
 
     QMenu* world = menuBar()->addMenu(tr("&World"));
     worldEditor_->addActionsTo(world);
@@ -252,6 +342,10 @@ void MainWindow::createToolBars() {
     bar->addAction(runAction_);
     bar->addAction(stepAction_);
     bar->addAction(resetAction_);
+    bar->addAction(stopAction_);
+    bar->addSeparator();
+    bar->addAction(simModeAction_);
+    bar->addAction(realModeAction_);
     bar->addSeparator();
 
     bar->addWidget(new QLabel(tr(" Speed "), bar));
@@ -298,20 +392,31 @@ void MainWindow::createDocks() {
         return dock;
     };
     auto* scroll = new QScrollArea;
+    scroll->setObjectName(QStringLiteral("robotScroll"));
     scroll->setWidgetResizable(true);
     scroll->setFrameShape(QFrame::NoFrame);
     scroll->setWidget(panel_);
-    QDockWidget* evolution =
-        makeDock(tr("Evolution"), "evolutionDock", evolution_, Qt::LeftDockWidgetArea);
-    evolution_->setMinimumWidth(300);
-    QDockWidget* robot = makeDock(tr("Robot"), "robotDock", scroll, Qt::RightDockWidgetArea);
+    // Never narrower than the panel: its values must not need horizontal scrolling.
+    scroll->setMinimumWidth(panel_->minimumSizeHint().width() +
+                            scroll->verticalScrollBar()->sizeHint().width() + 2);
+    // Default arrangement (1600 x 1000 and up): the robot's instruments down the left, the
+    // plots (tabbed with evolution) down the right, both at full height, where the raster's
+    // rows and the traces have room; the network editor under the arena.
+    setCorner(Qt::TopLeftCorner, Qt::LeftDockWidgetArea);
+    setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
+    setCorner(Qt::TopRightCorner, Qt::RightDockWidgetArea);
+    setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
+    QDockWidget* robot = makeDock(tr("Robot"), "robotDock", scroll, Qt::LeftDockWidgetArea);
     QDockWidget* network =
         makeDock(tr("Network"), "networkDock", netEditor_, Qt::BottomDockWidgetArea);
-    QDockWidget* plots = makeDock(tr("Plots"), "plotsDock", plots_, Qt::BottomDockWidgetArea);
-    splitDockWidget(network, plots, Qt::Horizontal);
-    resizeDocks({evolution, robot}, {320, 210}, Qt::Horizontal);
-    resizeDocks({network, plots}, {560, 520}, Qt::Horizontal);
-    resizeDocks({network}, {330}, Qt::Vertical);
+    QDockWidget* plots = makeDock(tr("Plots"), "plotsDock", plots_, Qt::RightDockWidgetArea);
+    QDockWidget* evolution =
+        makeDock(tr("Evolution"), "evolutionDock", evolution_, Qt::RightDockWidgetArea);
+    evolution_->setMinimumWidth(300);
+    tabifyDockWidget(plots, evolution);
+    plots->raise();
+    resizeDocks({robot, plots}, {scroll->minimumWidth(), 500}, Qt::Horizontal);
+    resizeDocks({network}, {300}, Qt::Vertical);
     viewMenu_->addSeparator();
     for (QDockWidget* d : {network, plots, evolution, robot})
         viewMenu_->addAction(d->toggleViewAction());
@@ -325,6 +430,8 @@ void MainWindow::createStatusBar() {
         statusBar()->addPermanentWidget(label);
         return label;
     };
+    robotLabel_ = makeLabel("robotLabel");
+    robotLabel_->setMaximumWidth(460);
     sourceLabel_ = makeLabel("sourceLabel");
     stateLabel_ = makeLabel("stateLabel");
     stepLabel_ = makeLabel("stepLabel");
@@ -334,7 +441,9 @@ void MainWindow::createStatusBar() {
 }
 
 void MainWindow::documentNetworkChanged() {
+    simNetwork_ = netDoc_->network();
     runner_->setNetwork(netDoc_->network());
+    real_->setNetwork(netDoc_->network());
     plots_->setNetwork(netDoc_->network());
     sourceLabel_->setText(tr("Running: the edited network"));
 }
@@ -355,13 +464,19 @@ void MainWindow::applyPendingBest() {
         watchTimer_.stop();
         return;
     }
+    // The real robot always runs the edited network; the watched best drives the simulation.
+    simNetwork_ = pendingBest_;
     runner_->setNetwork(pendingBest_);
-    plots_->setNetwork(pendingBest_);
-    sourceLabel_->setText(tr("Running: %1").arg(pendingBestLabel_));
+    if (!realMode_) {
+        plots_->setNetwork(pendingBest_);
+        sourceLabel_->setText(tr("Running: %1").arg(pendingBestLabel_));
+    }
     pendingBestLabel_.clear();
 }
 
 void MainWindow::loadIntoEditor(const Network& net, const QString& path) {
+    if (!maybeSaveNetwork())
+        return;
     netDoc_->reset(net, path);
     netEditor_->fitDiagram();
     statusBar()->showMessage(tr("Network loaded from %1").arg(path), 5000);
@@ -400,6 +515,8 @@ bool MainWindow::openWorld(const QString& nameOrPath) {
 }
 
 void MainWindow::newWorld() {
+    if (!maybeSaveWorld())
+        return;
     World w;
     w.name = tr("untitled");
     worldName_ = w.name;
@@ -450,13 +567,191 @@ void MainWindow::selectWorldInChooser(const QString& label, const QString& nameO
 }
 
 void MainWindow::setRunning(bool running) {
-    runner_->setRunning(running);
+    if (realMode_)
+        real_->setRunning(running);
+    else
+        runner_->setRunning(running);
 }
 void MainWindow::stepOnce() {
-    runner_->stepOnce();
+    if (!realMode_)
+        runner_->stepOnce();
 }
 void MainWindow::reset() {
+    if (realMode_) {
+        real_->resetRun();
+        return;
+    }
+    overlay_->clear();
     runner_->reset();
+}
+
+void MainWindow::stopRun() {
+    if (realMode_) {
+        real_->stop();
+        return;
+    }
+    runner_->setRunning(false);
+    reset();
+}
+
+bool MainWindow::isWorldModified() const {
+    return !worldDoc_->undoStack()->isClean();
+}
+
+bool MainWindow::maybeSaveNetwork() {
+    if (!netDoc_->isModified())
+        return true;
+    switch (unsavedPrompt_(tr("Unsaved network"),
+                           tr("The network has unsaved changes. Save them first?"))) {
+        case UnsavedAnswer::Save:
+            return netEditor_->save();
+        case UnsavedAnswer::Discard:
+            return true;
+        case UnsavedAnswer::Cancel:
+            break;
+    }
+    return false;
+}
+
+bool MainWindow::maybeSaveWorld() {
+    if (!isWorldModified())
+        return true;
+    switch (unsavedPrompt_(tr("Unsaved world"),
+                           tr("The world has unsaved changes. Save them first?"))) {
+        case UnsavedAnswer::Save:
+            return saveWorld();
+        case UnsavedAnswer::Discard:
+            return true;
+        case UnsavedAnswer::Cancel:
+            break;
+    }
+    return false;
+}
+
+void MainWindow::setRealMode(bool real) {
+    if (real == realMode_) {
+        updateModeActions();
+        return;
+    }
+    if (!real) {
+        leaveRealMode();
+        return;
+    }
+    RobotConnectionSettings settings = RobotConnectionSettings::load();
+    if (settings.device.isEmpty() && !connectionPrompt_(&settings)) {
+        updateModeActions();
+        return;
+    }
+    enterRealMode(settings);
+}
+
+void MainWindow::useRealRobot(const RobotConnectionSettings& settings) {
+    if (realMode_)
+        leaveRealMode();
+    enterRealMode(settings);
+}
+
+void MainWindow::editConnection() {
+    RobotConnectionSettings settings = RobotConnectionSettings::load();
+    if (!connectionPrompt_(&settings))
+        return;
+    settings.save();
+    if (realMode_)
+        real_->connectTo(settings.linkParams());
+}
+
+void MainWindow::enterRealMode(const RobotConnectionSettings& settings) {
+    settings.save();
+    runner_->setRunning(false);
+    realMode_ = true;
+    panel_->setRealMode(true);
+    plots_->setNetwork(netDoc_->network());
+    real_->setNetwork(netDoc_->network());
+    real_->setStart(worldDoc_->world().robotStart);
+    real_->resetRun();
+    real_->connectTo(settings.linkParams());
+    sourceLabel_->setText(tr("Running: the edited network"));
+    showRealSnapshot(real_->snapshot());
+    showRunning(real_->isRunning());
+    updateModeActions();
+}
+
+void MainWindow::leaveRealMode() {
+    real_->disconnectRobot();
+    realMode_ = false;
+    panel_->setRealMode(false);
+    // The estimated path stays for comparison, without the robot marker, until Reset.
+    overlay_->setEstimate(real_->path(), real_->snapshot().pose, false);
+    plots_->setNetwork(simNetwork_);
+    showSnapshot(runner_->snapshot());
+    showRunning(runner_->isRunning());
+    updateModeActions();
+}
+
+void MainWindow::updateModeActions() {
+    simModeAction_->setChecked(!realMode_);
+    realModeAction_->setChecked(realMode_);
+    panel_->setRealMode(realMode_);
+    stepAction_->setEnabled(!realMode_);
+    speedBox_->setEnabled(!realMode_);
+    runAction_->setToolTip(realMode_ ? tr("Start or pause the real robot (Space); pausing stops "
+                                          "its motors")
+                                     : tr("Start or pause the simulation (Space)"));
+    updateRobotLabel();
+}
+
+void MainWindow::updateRobotLabel() {
+    if (!realMode_) {
+        robotLabel_->setText(tr("Simulated Khepera"));
+        robotLabel_->setToolTip(QString());
+        return;
+    }
+    using L = RealRobotStatus::Link;
+    const RealRobotStatus& st = real_->status();
+    QString text;
+    switch (st.link) {
+        case L::Connected:
+            // The rate first: a long device path is what gets elided.
+            text = st.running && st.loopHz > 0.0 ? tr("Real Khepera: connected, %1 Hz, %2")
+                                                       .arg(st.loopHz, 0, 'f', 1)
+                                                       .arg(st.device)
+                                                 : tr("Real Khepera: connected, %1").arg(st.device);
+            break;
+        case L::Connecting:
+            text = tr("Real Khepera: connecting to %1…").arg(st.device);
+            break;
+        case L::Disconnected:
+            text = st.lastError.isEmpty()
+                       ? tr("Real Khepera: disconnected")
+                       : tr("Real Khepera: disconnected; error: %1").arg(st.lastError);
+            break;
+    }
+    if (st.link == L::Connected && !st.lastError.isEmpty())
+        text += tr("; last error: %1").arg(st.lastError);
+    robotLabel_->setToolTip(text);
+    robotLabel_->setText(robotLabel_->fontMetrics().elidedText(text, Qt::ElideRight,
+                                                               robotLabel_->maximumWidth() - 12));
+    robotLabel_->setStyleSheet(st.link == L::Disconnected && !st.lastError.isEmpty()
+                                   ? QStringLiteral("color: #b00000;")
+                                   : QString());
+}
+
+void MainWindow::showRealStatus(const RealRobotStatus& status) {
+    panel_->setRealStatus(status);
+    updateRobotLabel();
+}
+
+void MainWindow::showRealSnapshot(const ArenaSnapshot& s) {
+    if (!realMode_)
+        return;
+    overlay_->setEstimate(s.trail, s.pose, true);
+    ArenaSnapshot shown = s;
+    shown.trail.clear();  // the overlay draws the estimated path in its own colour
+    arena_->setSnapshot(shown);
+    panel_->setSnapshot(s);
+    stepLabel_->setText(tr("Step %1").arg(s.step));
+    timeLabel_->setText(tr("t = %1 s").arg(s.timeS, 0, 'f', 2));
+    collisionLabel_->setText(tr("Collisions: not measured on the real robot"));
 }
 
 void MainWindow::cycleSensorDisplay() {
@@ -479,6 +774,8 @@ void MainWindow::updateSensorDisplayAction() {
 }
 
 void MainWindow::chooseNetworkFile() {
+    if (!maybeSaveNetwork())
+        return;
     const QString path = QFileDialog::getOpenFileName(this, tr("Open Network"), QString(),
                                                       tr("ARBIB networks (*.json);;All files (*)"));
     if (!path.isEmpty())
@@ -486,6 +783,8 @@ void MainWindow::chooseNetworkFile() {
 }
 
 void MainWindow::chooseWorldFile() {
+    if (!maybeSaveWorld())
+        return;
     const QString path = QFileDialog::getOpenFileName(
         this, tr("Open World"), QString(),
         tr("Worlds (*.json *.world);;ARBIB worlds (*.json);;Khepera Simulator worlds (*.world);;"
@@ -496,8 +795,13 @@ void MainWindow::chooseWorldFile() {
 
 void MainWindow::worldChosen(int index) {
     const QString nameOrPath = worldBox_->itemData(index).toString();
-    if (!nameOrPath.isEmpty())
-        openWorld(nameOrPath);
+    if (nameOrPath.isEmpty())
+        return;
+    if (!maybeSaveWorld()) {
+        selectWorldInChooser(worldName_, QString());
+        return;
+    }
+    openWorld(nameOrPath);
 }
 
 void MainWindow::speedChosen(int index) {
@@ -505,6 +809,8 @@ void MainWindow::speedChosen(int index) {
 }
 
 void MainWindow::showSnapshot(const ArenaSnapshot& s) {
+    if (realMode_)
+        return;  // the real robot's snapshots are shown instead
     arena_->setSnapshot(s);
     panel_->setSnapshot(s);
     stepLabel_->setText(tr("Step %1").arg(s.step));
@@ -515,6 +821,11 @@ void MainWindow::showSnapshot(const ArenaSnapshot& s) {
 }
 
 void MainWindow::showActivity(const ActivityFrame& frame) {
+    if (!realMode_)
+        feedActivity(frame);
+}
+
+void MainWindow::feedActivity(const ActivityFrame& frame) {
     plots_->addFrame(frame);
     std::vector<int> fired;
     fired.reserve(frame.spikes.size());
@@ -524,7 +835,7 @@ void MainWindow::showActivity(const ActivityFrame& frame) {
     netEditor_->scene()->setActivity(fired);
 }
 
-void MainWindow::runningChanged(bool running) {
+void MainWindow::showRunning(bool running) {
     const QSignalBlocker block(runAction_);
     runAction_->setChecked(running);
     runAction_->setText(running ? tr("&Pause") : tr("&Start"));
@@ -541,6 +852,8 @@ void MainWindow::updateTitle() {
     QString title = tr("ARBIB Workbench");
     if (!worldName_.isEmpty())
         title += tr(" — world %1").arg(worldName_);
+    if (isWorldModified())
+        title += QStringLiteral(" *");
     if (!networkName_.isEmpty())
         title += tr(" — network %1").arg(networkName_);
     if (netDoc_->isModified())
@@ -562,14 +875,20 @@ void MainWindow::rebuildRecentMenu() {
     for (const QString& path : std::as_const(recentNetworks_)) {
         QAction* a = recentMenu_->addAction(tr("Network: %1").arg(QFileInfo(path).fileName()));
         a->setToolTip(path);
-        connect(a, &QAction::triggered, this, [this, path] { openNetwork(path); });
+        connect(a, &QAction::triggered, this, [this, path] {
+            if (maybeSaveNetwork())
+                openNetwork(path);
+        });
     }
     if (!recentNetworks_.isEmpty() && !recentWorlds_.isEmpty())
         recentMenu_->addSeparator();
     for (const QString& path : std::as_const(recentWorlds_)) {
         QAction* a = recentMenu_->addAction(tr("World: %1").arg(QFileInfo(path).fileName()));
         a->setToolTip(path);
-        connect(a, &QAction::triggered, this, [this, path] { openWorld(path); });
+        connect(a, &QAction::triggered, this, [this, path] {
+            if (maybeSaveWorld())
+                openWorld(path);
+        });
     }
     recentMenu_->setEnabled(!recentMenu_->isEmpty());
 }
@@ -579,7 +898,7 @@ void MainWindow::restoreSettings() {
     QSettings s;
     if (!restoreGeometry(s.value(QStringLiteral("window/geometry")).toByteArray()) && screen())
         resize((screen()->availableSize() * 0.96).boundedTo(QSize(1800, 1100)));
-    restoreState(s.value(QStringLiteral("window/state")).toByteArray());
+    restoreState(s.value(QStringLiteral("window/state")).toByteArray(), kLayoutVersion);
     recentNetworks_ = s.value(kRecentNetworks).toStringList();
     recentWorlds_ = s.value(kRecentWorlds).toStringList();
     rebuildRecentMenu();
@@ -598,7 +917,7 @@ void MainWindow::restoreSettings() {
 void MainWindow::saveSettings() const {
     QSettings s;
     s.setValue(QStringLiteral("window/geometry"), saveGeometry());
-    s.setValue(QStringLiteral("window/state"), saveState());
+    s.setValue(QStringLiteral("window/state"), saveState(kLayoutVersion));
     s.setValue(kRecentNetworks, recentNetworks_);
     s.setValue(kRecentWorlds, recentWorlds_);
     s.setValue(QStringLiteral("view/speed"), speedBox_->currentData());
@@ -607,16 +926,11 @@ void MainWindow::saveSettings() const {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
-    if (netDoc_->isModified()) {
-        const auto answer =
-            QMessageBox::question(this, tr("Unsaved network"),
-                                  tr("The network has unsaved changes. Save them before quitting?"),
-                                  QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
-        if (answer == QMessageBox::Cancel || (answer == QMessageBox::Save && !netEditor_->save())) {
-            event->ignore();
-            return;
-        }
+    if (!maybeSaveNetwork() || !maybeSaveWorld()) {
+        event->ignore();
+        return;
     }
+    real_->disconnectRobot();  // the real robot is left standing (D,0,0)
     if (settingsRestored_)
         saveSettings();
     event->accept();

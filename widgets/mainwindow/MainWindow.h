@@ -2,8 +2,11 @@
 #include <QMainWindow>
 #include <QStringList>
 #include <QTimer>
+#include <functional>
 
 #include "arena/ArenaSnapshot.h"
+#include "link/ConnectionDialog.h"
+#include "link/RealRobotRunner.h"
 #include "network/Network.h"
 #include "sim/ActivityFrame.h"
 #include "world/World.h"
@@ -21,6 +24,7 @@ class EvolutionPanel;
 class LivePlots;
 class NetworkDocument;
 class NetworkEditor;
+class OdometryOverlay;
 class RobotPanel;
 class SimulationRunner;
 class WorldDocument;
@@ -33,9 +37,23 @@ class WorldEditor;
 /// time and collisions. The network document drives the robot at once after every edit; a
 /// running evolution can drive it with each generation's best instead. Layout, recent files
 /// and preferences live in QSettings (restoreSettings()/saveSettings()).
+///
+/// The Simulated / Real Khepera switch (toolbar, Robot menu, robot panel) hands the edited
+/// network to a real robot on a serial link (RealRobotRunner): Start/Pause/Stop then drive it,
+/// the panel, the plots and the status bar show its values, and the arena shows its path
+/// estimated from odometry (OdometryOverlay). Leaving Real mode, Stop, a link failure and
+/// quitting leave the robot with D,0,0; failures are reported in the status bar and the panel,
+/// never in a modal dialog.
 class MainWindow : public QMainWindow {
     Q_OBJECT
 public:
+    /// The answer to "save the unsaved network/world first?".
+    enum class UnsavedAnswer { Save, Discard, Cancel };
+    /// Asks the user (title, text); replaceable so tests need not face a modal dialog.
+    using UnsavedPrompt = std::function<UnsavedAnswer(const QString& title, const QString& text)>;
+    /// Asks for the real robot's connection (settings in, chosen settings out); false = cancel.
+    using ConnectionPrompt = std::function<bool(RobotConnectionSettings* settings)>;
+
     MainWindow(const World& world, const Network& network, QWidget* parent = nullptr);
     ~MainWindow() override;
 
@@ -48,6 +66,18 @@ public:
     WorldEditor& worldEditor() { return *worldEditor_; }
     LivePlots& livePlots() { return *plots_; }
     EvolutionPanel& evolutionPanel() { return *evolution_; }
+    RealRobotRunner& realRobot() { return *real_; }
+    OdometryOverlay& odometryOverlay() { return *overlay_; }
+
+    bool isRealMode() const { return realMode_; }
+    /// Switches to the real robot at `settings` (kept as the last settings) without a dialog;
+    /// the robot waits for Start.
+    void useRealRobot(const RobotConnectionSettings& settings);
+    /// True when the world has edits not saved to a file.
+    bool isWorldModified() const;
+
+    void setUnsavedPrompt(UnsavedPrompt prompt) { unsavedPrompt_ = std::move(prompt); }
+    void setConnectionPrompt(ConnectionPrompt prompt) { connectionPrompt_ = std::move(prompt); }
 
     /// Loads a network file into the editor and runs it; shows a message box and returns false
     /// when the file cannot be read.
@@ -69,6 +99,14 @@ public slots:
     void reset();
     /// Distance -> light -> none -> distance (Michel's sensor display toggle).
     void cycleSensorDisplay();
+    /// The Simulated / Real switch: Real uses the last connection settings, or asks for them
+    /// when there are none (or they are cancelled: stays Simulated).
+    void setRealMode(bool real);
+    /// Ends the run: on the real robot D,0,0 (the next Start is a new run from the start pose);
+    /// in the simulation pause and reset.
+    void stopRun();
+    /// The connection dialog; applies the new settings at once in Real mode.
+    void editConnection();
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -80,7 +118,7 @@ private slots:
     void speedChosen(int index);
     void showSnapshot(const arbib::ArenaSnapshot& snapshot);
     void showActivity(const arbib::ActivityFrame& frame);
-    void runningChanged(bool running);
+    void showRunning(bool running);
     void showWorld(const arbib::World& world);
     void about();
 
@@ -102,6 +140,15 @@ private:
     void addRecent(const QString& key, const QString& path);
     void rebuildRecentMenu();
     void updateSensorDisplayAction();
+    bool maybeSaveNetwork();
+    bool maybeSaveWorld();
+    void feedActivity(const arbib::ActivityFrame& frame);
+    void showRealSnapshot(const arbib::ArenaSnapshot& snapshot);
+    void showRealStatus(const arbib::RealRobotStatus& status);
+    void enterRealMode(const RobotConnectionSettings& settings);
+    void leaveRealMode();
+    void updateModeActions();
+    void updateRobotLabel();
 
     SimulationRunner* runner_ = nullptr;
     ArenaView* arena_ = nullptr;
@@ -113,6 +160,8 @@ private:
     LivePlots* plots_ = nullptr;
     EvolutionPanel* evolution_ = nullptr;
     QUndoGroup* undoGroup_ = nullptr;
+    RealRobotRunner* real_ = nullptr;
+    OdometryOverlay* overlay_ = nullptr;
 
     QAction* runAction_ = nullptr;
     QAction* stepAction_ = nullptr;
@@ -122,6 +171,10 @@ private:
     QAction* fitAction_ = nullptr;
     QAction* sensorDisplayAction_ = nullptr;
     QAction* trailAction_ = nullptr;
+    QAction* stopAction_ = nullptr;
+    QAction* simModeAction_ = nullptr;
+    QAction* realModeAction_ = nullptr;
+    QAction* connectionAction_ = nullptr;
     QMenu* viewMenu_ = nullptr;
     QMenu* recentMenu_ = nullptr;
     QComboBox* speedBox_ = nullptr;
@@ -132,6 +185,7 @@ private:
     QLabel* timeLabel_ = nullptr;
     QLabel* collisionLabel_ = nullptr;
     QLabel* sourceLabel_ = nullptr;
+    QLabel* robotLabel_ = nullptr;
 
     QString networkName_;
     QString worldName_;
@@ -141,6 +195,10 @@ private:
     Network pendingBest_;
     QString pendingBestLabel_;
     QTimer watchTimer_;
+    bool realMode_ = false;
+    Network simNetwork_;  ///< what the simulation runs (the edited network or a watched best)
+    UnsavedPrompt unsavedPrompt_;
+    ConnectionPrompt connectionPrompt_;
 };
 
 }  // namespace arbib

@@ -7,6 +7,7 @@
 #include <QMenu>
 #include <QMessageBox>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSplitter>
 #include <QToolBar>
 #include <QToolButton>
@@ -92,7 +93,11 @@ NetworkEditor::NetworkEditor(NetworkDocument* doc, QWidget* parent)
     panelScroll->setWidgetResizable(true);
     panelScroll->setFrameShape(QFrame::NoFrame);
     panelScroll->setWidget(panel_);
+    // Never narrower than the property form: it must not need horizontal scrolling.
+    panelScroll->setMinimumWidth(panel_->minimumSizeHint().width() +
+                                 panelScroll->verticalScrollBar()->sizeHint().width() + 2);
     split->addWidget(panelScroll);
+    split->setCollapsible(1, false);
     split->setStretchFactor(0, 3);
     split->setStretchFactor(1, 1);
     layout->addWidget(split);

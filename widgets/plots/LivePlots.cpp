@@ -1,7 +1,9 @@
 #include "plots/LivePlots.h"
 
+#include <qcustomplot.h>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QEvent>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QHBoxLayout>
@@ -13,7 +15,7 @@
 #include <QSplitter>
 #include <QToolButton>
 #include <QVBoxLayout>
-#include <qcustomplot.h>
+#include <cmath>
 
 #include "network/DiagramItems.h"
 
@@ -34,9 +36,9 @@ QCustomPlot* makePlot(const QString& yLabel) {
 }
 
 QColor seriesColor(int i) {
-    static const QColor colours[] = {QColor(31, 119, 180), QColor(255, 127, 14), QColor(44, 160, 44),
-                                     QColor(214, 39, 40),  QColor(148, 103, 189), QColor(140, 86, 75),
-                                     QColor(227, 119, 194), QColor(127, 127, 127)};
+    static const QColor colours[] = {
+        QColor(31, 119, 180),  QColor(255, 127, 14), QColor(44, 160, 44),   QColor(214, 39, 40),
+        QColor(148, 103, 189), QColor(140, 86, 75),  QColor(227, 119, 194), QColor(127, 127, 127)};
     return colours[static_cast<std::size_t>(i) % 8];
 }
 }  // namespace
@@ -99,9 +101,24 @@ LivePlots::LivePlots(QWidget* parent)
     rightWheel_->setPen(QPen(QColor(120, 120, 120), 2.0, Qt::DashLine));
     rightWheel_->setName(tr("right wheel"));
     rebuildSensorGraphs();
+    // The legend sits in a row of its own above the traces, laid out left to right, so it
+    // never covers the data and the three plots keep the same time axis width.
     traces_->legend->setVisible(true);
     traces_->legend->setFont(QFont(font().family(), 7));
-    traces_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
+    traces_->legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
+    // One row, no wrap: QCustomPlot 2.1 loses track of items in a wrapped legend.
+    traces_->legend->setWrap(0);
+    traces_->legend->setIconSize(14, 8);
+    traces_->legend->setIconTextPadding(3);
+    traces_->legend->setBorderPen(Qt::NoPen);
+    traces_->legend->setMargins(QMargins(2, 0, 2, 0));
+    traces_->legend->setRowSpacing(0);
+    traces_->axisRect()->insetLayout()->take(traces_->legend);
+    traces_->plotLayout()->insertRow(0);
+    traces_->plotLayout()->addElement(0, 0, traces_->legend);
+    traces_->plotLayout()->setRowStretchFactor(0, 0.001);
+    traces_->plotLayout()->setRowSpacing(0);
+    raster_->installEventFilter(this);
 
     for (QCustomPlot* p : {raster_, traces_, sensors_}) p->xAxis->setRange(0.0, windowS_);
     replotTimer_.setInterval(kReplotIntervalMs);
@@ -116,21 +133,23 @@ void LivePlots::setNetwork(const Network& net) {
     std::vector<const Neuron*> order;
     for (int pass = 0; pass < 3; ++pass)
         for (const Neuron& n : net.neurons()) {
-            const int layer =
-                n.kind == NeuronKind::Sensory ? 0 : n.kind == NeuronKind::Motor ? 2 : 1;
+            const int layer = n.kind == NeuronKind::Sensory ? 0
+                              : n.kind == NeuronKind::Motor ? 2
+                                                            : 1;
             if (layer == pass)
                 order.push_back(&n);
         }
-    QSharedPointer<QCPAxisTickerText> ticker(new QCPAxisTickerText);
+    rowCaptions_.clear();
+    rowsChanged_ = true;
     for (std::size_t i = 0; i < order.size(); ++i) {
         row_.insert(order[i]->id, static_cast<int>(i));
-        ticker->addTick(static_cast<double>(i), neuronCaption(*order[i]));
+        rowCaptions_ << neuronCaption(*order[i]);
     }
-    raster_->yAxis->setTicker(ticker);
     raster_->yAxis->setRange(-0.7, std::max<double>(1.0, static_cast<double>(order.size()) - 0.3));
     QFont small = font();
-    small.setPointSizeF(order.size() > 24 ? 6.0 : 7.5);
+    small.setPointSizeF(7.5);
     raster_->yAxis->setTickLabelFont(small);
+    updateRasterLabels();
 
     std::set<int> keep;
     for (int id : traced_)
@@ -146,6 +165,37 @@ void LivePlots::setNetwork(const Network& net) {
     rebuildTraces();
     updateTraceMenu();
     clear();
+}
+
+bool LivePlots::eventFilter(QObject* watched, QEvent* event) {
+    if (watched == raster_ && event->type() == QEvent::Resize)
+        updateRasterLabels();
+    return QWidget::eventFilter(watched, event);
+}
+
+void LivePlots::updateRasterLabels() {
+    // One row per neuron, but a label only every `every` rows when the rows are lower than the
+    // label font: crowded labels would print over each other. The ticks stay on every row.
+    const int rows = static_cast<int>(rowCaptions_.size());
+    const double plotHeight =
+        std::max(20.0, static_cast<double>(raster_->height()) - 40.0);  // minus the time axis
+    const double rowPx = plotHeight / std::max(1, rows);
+    const double labelPx = QFontMetricsF(raster_->yAxis->tickLabelFont()).height();
+    const int every = std::max(1, static_cast<int>(std::ceil(labelPx / std::max(1.0, rowPx))));
+    if (every == rasterLabelEvery_ && raster_->yAxis->ticker().dynamicCast<QCPAxisTickerText>() &&
+        !rowsChanged_)
+        return;
+    rasterLabelEvery_ = every;
+    rowsChanged_ = false;
+    QSharedPointer<QCPAxisTickerText> ticker(new QCPAxisTickerText);
+    for (int i = 0; i < rows; ++i)
+        ticker->addTick(static_cast<double>(i), i % every == 0 ? rowCaptions_[i] : QString());
+    raster_->yAxis->setTicker(ticker);
+    dirty_ = true;
+}
+
+int LivePlots::rasterLabelEvery() const {
+    return rasterLabelEvery_;
 }
 
 void LivePlots::setTracedNeurons(const std::set<int>& ids) {
@@ -241,7 +291,8 @@ void LivePlots::addFrame(const ActivityFrame& frame) {
         const double t = frame.sampleTimeS[k];
         for (std::size_t g = 0; g < traceGraphs_.size(); ++g)
             if (column[g] >= 0)
-                traceGraphs_[g]->addData(t, frame.potentialsMv[k * n + static_cast<std::size_t>(column[g])]);
+                traceGraphs_[g]->addData(
+                    t, frame.potentialsMv[k * n + static_cast<std::size_t>(column[g])]);
         const SensorFrame& s = frame.sensors[k];
         for (int i = 0; i < kSensorCount; ++i)
             sensorGraphs_[static_cast<std::size_t>(i)]->addData(t, ir ? s.ir[i] : s.light[i]);
@@ -300,7 +351,8 @@ bool LivePlots::exportFile(const QString& path, QString* error) {
             *error = tr("Cannot write %1: %2").arg(path, file.errorString());
         return false;
     }
-    const bool pdf = QFileInfo(path).suffix().compare(QStringLiteral("pdf"), Qt::CaseInsensitive) == 0;
+    const bool pdf =
+        QFileInfo(path).suffix().compare(QStringLiteral("pdf"), Qt::CaseInsensitive) == 0;
     bool ok = true;
     if (pdf) {
         QPdfWriter writer(&file);
@@ -334,9 +386,9 @@ bool LivePlots::exportFile(const QString& path, QString* error) {
 }
 
 void LivePlots::exportPlots() {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export Plots"),
-                                                      QStringLiteral("plots.pdf"),
-                                                      tr("PDF documents (*.pdf);;PNG pictures (*.png)"));
+    const QString path =
+        QFileDialog::getSaveFileName(this, tr("Export Plots"), QStringLiteral("plots.pdf"),
+                                     tr("PDF documents (*.pdf);;PNG pictures (*.png)"));
     if (path.isEmpty())
         return;
     QString error;

@@ -1,5 +1,6 @@
 #pragma once
 #include <QHash>
+#include <QStringList>
 #include <QTimer>
 #include <QWidget>
 #include <set>
@@ -43,6 +44,9 @@ public:
     /// Points held by the raster and by all traces (for tests).
     int rasterPointCount() const;
     int tracePointCount() const;
+    /// The raster labels every this many rows (1 = all): rows lower than the label font
+    /// are labelled sparsely rather than printed over each other.
+    int rasterLabelEvery() const;
 
     /// Saves the three plots stacked into one PNG or (by suffix) PDF; false with `error` set.
     bool exportFile(const QString& path, QString* error);
@@ -52,7 +56,11 @@ public slots:
     void clear();
     void exportPlots();
 
+protected:
+    bool eventFilter(QObject* watched, QEvent* event) override;
+
 private:
+    void updateRasterLabels();
     void replotIfDirty();
     void rebuildTraces();
     void rebuildSensorGraphs();
@@ -74,9 +82,12 @@ private:
 
     Network net_;
     QHash<int, int> row_;  ///< neuron id -> raster row
+    QStringList rowCaptions_;
+    int rasterLabelEvery_ = 0;
+    bool rowsChanged_ = true;
     std::set<int> traced_;
     bool userChoseTraces_ = false;
-    double now_ = 0.0;       ///< latest time (s) received
+    double now_ = 0.0;  ///< latest time (s) received
     double windowS_ = 10.0;
     bool dirty_ = false;
     QTimer replotTimer_;

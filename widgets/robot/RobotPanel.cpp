@@ -1,13 +1,18 @@
 #include "robot/RobotPanel.h"
 
+#include <QButtonGroup>
 #include <QCoreApplication>
 #include <QGridLayout>
 #include <QGroupBox>
+#include <QHBoxLayout>
 #include <QLabel>
+#include <QPushButton>
+#include <QRadioButton>
 #include <QVBoxLayout>
 #include <cmath>
 
 #include "common/ValueBar.h"
+#include "khepera/Protocol.h"
 
 namespace arbib {
 
@@ -37,6 +42,53 @@ QString sensorPositionName(int index) {
 
 RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent) {
     auto* layout = new QVBoxLayout(this);
+
+    auto* source = new QGroupBox(tr("Robot"), this);
+    auto* sourceLayout = new QVBoxLayout(source);
+    sourceLayout->setSpacing(3);
+    auto* switchRow = new QHBoxLayout;
+    simulated_ = new QRadioButton(tr("Simulated"), source);
+    simulated_->setObjectName(QStringLiteral("simulatedRadio"));
+    simulated_->setToolTip(tr("The simulated Khepera in the arena drives the plots and values"));
+    realRobot_ = new QRadioButton(tr("Real Khepera"), source);
+    realRobot_->setObjectName(QStringLiteral("realRadio"));
+    realRobot_->setToolTip(tr("The network drives a real Khepera over its serial link"));
+    simulated_->setChecked(true);
+    auto* group = new QButtonGroup(source);
+    group->addButton(simulated_);
+    group->addButton(realRobot_);
+    connect(realRobot_, &QRadioButton::clicked, this, [this] {
+        if (!real_)
+            emit realModeRequested(true);
+    });
+    connect(simulated_, &QRadioButton::clicked, this, [this] {
+        if (real_)
+            emit realModeRequested(false);
+    });
+    switchRow->addWidget(simulated_);
+    switchRow->addWidget(realRobot_);
+    switchRow->addStretch(1);
+    sourceLayout->addLayout(switchRow);
+    connection_ = new QPushButton(tr("Connection…"), source);
+    connection_->setObjectName(QStringLiteral("connectionButton"));
+    connection_->setToolTip(tr("Serial port and baud rate of the real Khepera"));
+    connect(connection_, &QPushButton::clicked, this, &RobotPanel::connectionDialogRequested);
+    auto makeStatus = [source, sourceLayout](const char* name) {
+        auto* label = new QLabel(source);
+        label->setObjectName(QString::fromLatin1(name));
+        label->setWordWrap(true);
+        label->setTextInteractionFlags(Qt::TextSelectableByMouse);
+        // Long device paths and messages wrap or are cut rather than widening the dock.
+        label->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+        sourceLayout->addWidget(label);
+        return label;
+    };
+    link_ = makeStatus("linkStatus");
+    rate_ = makeStatus("loopRate");
+    error_ = makeStatus("linkError");
+    error_->setStyleSheet(QStringLiteral("color: #b00000;"));
+    sourceLayout->addWidget(connection_, 0, Qt::AlignLeft);
+    layout->addWidget(source);
 
     auto makeGroup = [this, layout](const QString& title, std::array<ValueBar*, kSensorCount>& bars,
                                     double maximum, const QColor& color, const QString& tip) {
@@ -71,15 +123,67 @@ RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent) {
         wheelGrid->addWidget(new QLabel(sides[s], wheelBox), s, 0);
         wheelGrid->addWidget(wheels_[s], s, 1);
     }
+    motor_ = new QLabel(wheelBox);
+    motor_->setObjectName(QStringLiteral("motorCommand"));
+    motor_->setToolTip(tr("The speed command last sent to the real robot, in D units of 8 mm/s"));
+    wheelGrid->addWidget(motor_, 2, 0, 1, 2);
     wheelGrid->setColumnStretch(1, 1);
     layout->addWidget(wheelBox);
 
     pose_ = new QLabel(this);
     pose_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    pose_->setWordWrap(true);
     layout->addWidget(pose_);
     layout->addStretch(1);
 
     setSnapshot(ArenaSnapshot{});
+    setRealStatus(RealRobotStatus{});
+    updateLinkVisibility();
+}
+
+void RobotPanel::setRealMode(bool real) {
+    real_ = real;
+    simulated_->setChecked(!real);
+    realRobot_->setChecked(real);
+    updateLinkVisibility();
+}
+
+void RobotPanel::updateLinkVisibility() {
+    link_->setVisible(real_);
+    rate_->setVisible(real_);
+    error_->setVisible(real_ && !error_->text().isEmpty());
+    motor_->setVisible(real_);
+}
+
+void RobotPanel::setRealStatus(const RealRobotStatus& st) {
+    using L = RealRobotStatus::Link;
+    QString line;
+    const QString device = st.device.isEmpty() ? tr("no device chosen") : st.device;
+    switch (st.link) {
+        case L::Connected:
+            line = st.version.isEmpty() ? tr("Connected: %1").arg(device)
+                                        : tr("Connected: %1 (%2)").arg(device, st.version);
+            break;
+        case L::Connecting:
+            line = tr("Connecting to %1…").arg(device);
+            break;
+        case L::Disconnected:
+            line = tr("Disconnected (%1)").arg(device);
+            break;
+    }
+    link_->setText(line);
+    link_->setToolTip(line);
+    if (st.link != L::Connected)
+        rate_->setText(tr("Loop: not running"));
+    else if (!st.running)
+        rate_->setText(tr("Loop: paused (press Start to drive)"));
+    else if (st.loopHz <= 0.0)
+        rate_->setText(tr("Loop: running, measuring the rate…"));
+    else
+        rate_->setText(tr("Loop: %1 Hz").arg(st.loopHz, 0, 'f', 1));
+    error_->setText(st.lastError.isEmpty() ? QString() : tr("Last error: %1").arg(st.lastError));
+    error_->setToolTip(st.lastError);
+    updateLinkVisibility();
 }
 
 void RobotPanel::setSnapshot(const ArenaSnapshot& s) {
@@ -94,7 +198,11 @@ void RobotPanel::setSnapshot(const ArenaSnapshot& s) {
         const double mmS = speeds[side] * 1000.0;
         wheels_[side]->setValue(mmS, QString::number(mmS, 'f', 1));
     }
-    pose_->setText(tr("x %1 mm, y %2 mm, heading %3°")
+    motor_->setText(tr("Command: D,%1,%2")
+                        .arg(std::lround(s.speeds.left / khepera::kSpeedUnitMps))
+                        .arg(std::lround(s.speeds.right / khepera::kSpeedUnitMps)));
+    pose_->setText((real_ ? tr("Estimated (odometry): x %1 mm, y %2 mm, heading %3°")
+                          : tr("x %1 mm, y %2 mm, heading %3°"))
                        .arg(s.pose.x * 1000.0, 0, 'f', 1)
                        .arg(s.pose.y * 1000.0, 0, 'f', 1)
                        .arg(std::remainder(s.pose.theta, 2.0 * kPi) * 180.0 / kPi, 0, 'f', 1));
@@ -108,6 +216,18 @@ QString RobotPanel::lightText(int i) const {
 }
 QString RobotPanel::wheelText(int side) const {
     return wheels_.at(side)->text();
+}
+QString RobotPanel::motorText() const {
+    return real_ ? motor_->text() : QString();
+}
+QString RobotPanel::linkText() const {
+    return link_->text();
+}
+QString RobotPanel::rateText() const {
+    return rate_->text();
+}
+QString RobotPanel::errorText() const {
+    return error_->text();
 }
 
 }  // namespace arbib

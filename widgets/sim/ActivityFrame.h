@@ -3,6 +3,7 @@
 // at most): every spike, and sampled membrane potentials, sensor readings and wheel speeds.
 // A value moved out of SimulationRunner once per frame; plots and the diagram read it.
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "robot/SensorFrame.h"
@@ -24,6 +25,13 @@ struct ActivityFrame {
     /// True when the run was reset (or the network replaced) since the previous frame.
     bool restarted = false;
     bool empty() const { return spikes.empty() && sampleTimeS.empty() && !restarted; }
+    /// Moves the collected frame out and leaves an empty one for the same neurons.
+    ActivityFrame take() {
+        ActivityFrame frame = std::move(*this);
+        *this = ActivityFrame();
+        neuronIds = frame.neuronIds;
+        return frame;
+    }
 };
 
 }  // namespace arbib

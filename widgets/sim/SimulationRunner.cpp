@@ -183,12 +183,8 @@ void SimulationRunner::advance() {
 void SimulationRunner::publish() {
     publishClock_.restart();
     emit snapshotReady(snapshot());
-    if (!activity_.empty()) {
-        ActivityFrame frame = std::move(activity_);
-        activity_ = ActivityFrame();
-        activity_.neuronIds = frame.neuronIds;
-        emit activityReady(frame);
-    }
+    if (!activity_.empty())
+        emit activityReady(activity_.take());
 }
 
 }  // namespace arbib

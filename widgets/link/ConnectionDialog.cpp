@@ -1,0 +1,175 @@
+#include "link/ConnectionDialog.h"
+
+#include <QComboBox>
+#include <QDialogButtonBox>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSerialPortInfo>
+#include <QSettings>
+#include <QToolButton>
+#include <QVBoxLayout>
+
+namespace arbib {
+
+namespace {
+const QString kDeviceKey = QStringLiteral("robot/device");
+const QString kBaudKey = QStringLiteral("robot/baud");
+}  // namespace
+
+RobotConnectionSettings RobotConnectionSettings::load() {
+    QSettings s;
+    RobotConnectionSettings r;
+    r.device = s.value(kDeviceKey).toString();
+    const qint32 baud = s.value(kBaudKey, r.baudRate).toInt();
+    if (SerialLink::isSupportedBaudRate(baud))
+        r.baudRate = baud;
+    return r;
+}
+
+void RobotConnectionSettings::save() const {
+    QSettings s;
+    s.setValue(kDeviceKey, device);
+    s.setValue(kBaudKey, baudRate);
+}
+
+SerialLinkParams RobotConnectionSettings::linkParams() const {
+    SerialLinkParams p;
+    p.device = device;
+    p.baudRate = baudRate;
+    return p;
+}
+
+ConnectionDialog::ConnectionDialog(const RobotConnectionSettings& initial, QWidget* parent)
+    : QDialog(parent) {
+    setWindowTitle(tr("Real Khepera Connection"));
+    auto* layout = new QVBoxLayout(this);
+    auto* intro =
+        new QLabel(tr("The serial port of the Khepera (mode 3 of the robot's mode switch), or any "
+                      "device path, such as a pseudo-terminal made by <tt>arbib emulate --link "
+                      "/tmp/khepera</tt>."),
+                   this);
+    intro->setWordWrap(true);
+    layout->addWidget(intro);
+
+    auto* form = new QFormLayout;
+    port_ = new QComboBox(this);
+    port_->setObjectName(QStringLiteral("portBox"));
+    port_->setEditable(true);
+    port_->setInsertPolicy(QComboBox::NoInsert);
+    port_->setMinimumContentsLength(24);
+    port_->setToolTip(tr("Pick a listed serial port or type a device path"));
+    auto* refresh = new QToolButton(this);
+    refresh->setText(tr("Refresh"));
+    refresh->setToolTip(tr("List the serial ports again"));
+    connect(refresh, &QToolButton::clicked, this, &ConnectionDialog::refreshPorts);
+    auto* portRow = new QHBoxLayout;
+    portRow->addWidget(port_, 1);
+    portRow->addWidget(refresh);
+    auto* portLabel = new QLabel(tr("&Port:"), this);
+    portLabel->setBuddy(port_);
+    form->addRow(portLabel, portRow);
+
+    baud_ = new QComboBox(this);
+    baud_->setObjectName(QStringLiteral("baudBox"));
+    for (qint32 rate : SerialLink::supportedBaudRates())
+        baud_->addItem(rate == 38400 ? tr("%1 (default)").arg(rate) : QString::number(rate), rate);
+    form->addRow(tr("&Baud rate:"), baud_);
+    layout->addLayout(form);
+
+    auto* testRow = new QHBoxLayout;
+    testButton_ = new QPushButton(tr("&Test"), this);
+    testButton_->setObjectName(QStringLiteral("testButton"));
+    testButton_->setToolTip(tr("Open the port, ask the robot for its version (B) and close"));
+    testButton_->setAutoDefault(false);
+    connect(testButton_, &QPushButton::clicked, this, &ConnectionDialog::testConnection);
+    result_ = new QLabel(this);
+    result_->setObjectName(QStringLiteral("testResult"));
+    result_->setWordWrap(true);
+    result_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    testRow->addWidget(testButton_, 0, Qt::AlignTop);
+    testRow->addWidget(result_, 1);
+    layout->addLayout(testRow);
+
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
+    connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
+    connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
+    layout->addStretch(1);
+    layout->addWidget(buttons);
+
+    refreshPorts();
+    setSettings(initial);
+    resize(520, sizeHint().height());
+}
+
+ConnectionDialog::~ConnectionDialog() = default;
+
+void ConnectionDialog::refreshPorts() {
+    const QString typed = port_->currentText();
+    port_->clear();
+    for (const QSerialPortInfo& info : QSerialPortInfo::availablePorts()) {
+        const QString desc =
+            info.description().isEmpty() ? info.manufacturer() : info.description();
+        port_->addItem(info.systemLocation(), info.systemLocation());
+        port_->setItemData(port_->count() - 1, desc, Qt::ToolTipRole);
+    }
+    port_->setEditText(typed);
+}
+
+RobotConnectionSettings ConnectionDialog::settings() const {
+    RobotConnectionSettings s;
+    s.device = port_->currentText().trimmed();
+    s.baudRate = baud_->currentData().toInt();
+    return s;
+}
+
+void ConnectionDialog::setSettings(const RobotConnectionSettings& s) {
+    port_->setEditText(s.device);
+    const int b = baud_->findData(s.baudRate);
+    baud_->setCurrentIndex(b >= 0 ? b : baud_->findData(38400));
+}
+
+QString ConnectionDialog::testResult() const {
+    return result_->text();
+}
+
+void ConnectionDialog::testConnection() {
+    if (testLink_) {
+        testLink_->disconnect(this);
+        testLink_.release()->deleteLater();
+    }
+    testLink_ = std::make_unique<SerialLink>(settings().linkParams());
+    SerialLink* link = testLink_.get();
+    connect(link, &RobotLink::opened, this, [this](const QString& version) {
+        testEnded(true, tr("The robot answered: %1").arg(version));
+    });
+    connect(link, &RobotLink::failed, this,
+            [this](LinkError, const QString& message) { testEnded(false, message); });
+    testButton_->setEnabled(false);
+    result_->setStyleSheet(QString());
+    result_->setText(tr("Asking %1 for its version…").arg(link->description()));
+    link->open();
+}
+
+void ConnectionDialog::testEnded(bool ok, const QString& text) {
+    testButton_->setEnabled(true);
+    result_->setStyleSheet(ok ? QStringLiteral("color: #1b7a1b;")
+                              : QStringLiteral("color: #b00000;"));
+    result_->setText(text);
+    // Closed from the event loop, not inside the link's own signal; close() sends D,0,0.
+    if (testLink_) {
+        SerialLink* link = testLink_.release();
+        link->disconnect(this);
+        QMetaObject::invokeMethod(
+            link,
+            [link] {
+                link->close();
+                link->deleteLater();
+            },
+            Qt::QueuedConnection);
+    }
+}
+
+}  // namespace arbib
