@@ -40,8 +40,10 @@ bool reproductionPresetFromString(const QString& name, ReproductionPreset& out);
 
 /// Light coefficient k8..k15 of the phototaxis preset, per raw light unit. Raw light values are
 /// LOW when bright (~50 at a lamp, ~500 in the dark), so rewarding brightness needs a negative
-/// coefficient: a sensor in the dark costs 500 * 0.004 = 2 per step, one at a lamp 0.2.
-constexpr double kPhototaxisLightCoefficient = -0.004;
+/// coefficient: a sensor in the dark costs 500 * 0.01 = 5 per step, one at a lamp 0.5, so a lamp
+/// in view of two sensors is worth 9 per step, more than driving along a wall earns (up to 5;
+/// docs/reproduction.md).
+constexpr double kPhototaxisLightCoefficient = -0.01;
 
 /// The evolution configuration of a preset: the defaults (EvolutionConfig{}) for Wall; for
 /// Phototaxis world "lamps" and k8..k15 = kPhototaxisLightCoefficient.

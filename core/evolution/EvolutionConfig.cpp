@@ -69,11 +69,19 @@ bool OperatorParams::operator==(const OperatorParams& o) const {
 
 std::array<double, 20> obstacleAvoidanceCoefficients() {
     std::array<double, 20> k{};
-    for (int i = 0; i < 8; ++i) k[static_cast<std::size_t>(i)] = -0.0005;
-    k[16] = 1.0;   // left forward
-    k[17] = -1.0;  // left reverse
-    k[18] = 1.0;   // right forward
-    k[19] = -1.0;  // right reverse
+    // IR per raw unit, by sensor position (docs/evolution.md, "Default coefficients").
+    k[0] = 0.002;   // left side (+90 deg): a wall alongside
+    k[1] = -0.001;  // left diagonal (+45 deg)
+    k[2] = -0.002;  // front left
+    k[3] = -0.002;  // front right
+    k[4] = -0.001;  // right diagonal (-45 deg)
+    k[5] = 0.002;   // right side (-90 deg): a wall alongside
+    k[6] = -0.002;  // back right
+    k[7] = -0.002;  // back left
+    k[16] = 1.0;    // left forward
+    k[17] = -1.0;   // left reverse
+    k[18] = 1.0;    // right forward
+    k[19] = -1.0;   // right reverse
     return k;
 }
 

@@ -77,10 +77,13 @@ struct EvaluationParams {
     bool operator==(const EvaluationParams& o) const;
 };
 
-/// Defaults that favour obstacle avoidance: IR sums negative (-0.0005 per raw unit, so a
-/// sensor touching a wall, ~1000, costs 0.5 per step and a front pressed against a wall more
-/// than driving earns), light 0, forward motor spikes +1, reverse motor spikes -1 (so that
-/// M_l and M_r measure net drive and spinning on the spot earns nothing; docs/evolution.md).
+/// The default coefficients (obstacle avoidance with a wall alongside rewarded;
+/// docs/evolution.md). IR per raw unit and sensor position: the side sensors 0 and 5
+/// +0.002 (a wall alongside a moving robot earns up to 2 per step, less than driving
+/// earns), the front sensors 2, 3 and the back sensors 6, 7 -0.002 and the diagonals 1, 4
+/// -0.001 (so a robot pressed or backed into a corner loses more than its sides earn).
+/// Light 0. Forward motor spikes +1, reverse -1 (M_l and M_r measure net drive, so spinning on
+/// the spot earns nothing).
 std::array<double, 20> obstacleAvoidanceCoefficients();
 
 struct EvolutionConfig {

@@ -23,7 +23,11 @@ void TestEvolutionConfig::defaultsAreThePapers() {
     QCOMPARE(c.generations, 100);
     QCOMPARE(c.runs, 10);
     QCOMPARE(c.weightPerturbationProbability, 0.0);  // perturbation off by default
-    for (int i = 0; i < 8; ++i) QVERIFY(c.evaluation.k[static_cast<std::size_t>(i)] < 0.0);
+    // IR: the side sensors 0 and 5 rewarded, all others penalised (docs/evolution.md).
+    for (int i = 0; i < 8; ++i) {
+        const double k = c.evaluation.k[static_cast<std::size_t>(i)];
+        QVERIFY((i == 0 || i == 5) ? k > 0.0 : k < 0.0);
+    }
     for (int i = 8; i < 16; ++i) QCOMPARE(c.evaluation.k[static_cast<std::size_t>(i)], 0.0);
     QVERIFY(c.evaluation.k[16] > 0.0 && c.evaluation.k[18] > 0.0);
     QVERIFY(c.evaluation.k[17] <= 0.0 && c.evaluation.k[19] <= 0.0);

@@ -1,6 +1,8 @@
 // The evaluation of French & Damper 2001, section 2.3: accumulators and the scaled value a_j.
 #include <QTest>
 #include <cmath>
+#include <initializer_list>
+#include <utility>
 
 #include "evolution/Fitness.h"
 #include "evolution/GenomeOperators.h"
@@ -14,6 +16,7 @@ class TestFitness : public QObject {
 private slots:
     void handMadeAccumulator();
     void emptyAccumulatorIsZero();
+    void defaultCoefficientsFavourAWallAlongside();
     void handMadeNetworkMatchesHandComputation();
     void trialsAreAveraged();
     void randomStartPosesAreClear();
@@ -51,6 +54,43 @@ void TestFitness::handMadeAccumulator() {
 
 void TestFitness::emptyAccumulatorIsZero() {
     QCOMPARE(Accumulator{}.scaledValue(obstacleAvoidanceCoefficients()), 0.0);
+}
+
+namespace {
+/// a_j of one control step with IR readings `ir` (others at the noise floor 3) and the motor
+/// spikes `m`, under the default coefficients.
+double oneStep(std::initializer_list<std::pair<int, double>> ir, std::array<int, 4> m) {
+    SensorFrame f;
+    f.ir.fill(3.0);
+    f.light.fill(500.0);
+    for (const auto& [i, v] : ir) f.ir[static_cast<std::size_t>(i)] = v;
+    Accumulator acc;
+    acc.add(f, m);
+    return acc.scaledValue(obstacleAvoidanceCoefficients());
+}
+}  // namespace
+
+void TestFitness::defaultCoefficientsFavourAWallAlongside() {
+    // The ranking the defaults are chosen for (docs/evolution.md): driving with a wall
+    // alongside beats driving in the open, which beats every way of sitting at a wall.
+    const std::array<int, 4> drive{2, 0, 1, 0};  // 3 forward spikes: a full-drive step
+    const double open = oneStep({}, drive);
+    const double following = oneStep({{5, 1000.0}, {4, 200.0}}, drive);
+    const double scraping = oneStep({{5, 1023.0}, {4, 1000.0}}, drive);
+    const double intoCorner = oneStep(
+        {{0, 1000.0}, {1, 1000.0}, {2, 1000.0}, {3, 1000.0}, {4, 1000.0}, {5, 1000.0}}, drive);
+    const double backedIntoCorner =
+        oneStep({{0, 1000.0}, {5, 1000.0}, {6, 1000.0}, {7, 1000.0}}, {0, 0, 0, 0});
+    const double parkedAtWall = oneStep({{5, 1000.0}}, {0, 0, 0, 0});
+    const double spinning = oneStep({}, {1, 1, 1, 1});
+    QVERIFY(following > scraping);
+    QVERIFY(scraping > open);
+    QVERIFY(open > parkedAtWall);
+    QVERIFY(open > intoCorner);
+    QVERIFY(open > backedIntoCorner);
+    QVERIFY(open > spinning);
+    // Symmetric: a wall on the left is worth as much as one on the right.
+    QVERIFY(std::abs(oneStep({{0, 1000.0}, {1, 200.0}}, drive) - following) < 1e-12);
 }
 
 void TestFitness::handMadeNetworkMatchesHandComputation() {
