@@ -19,6 +19,7 @@
 #include <QTextStream>
 #include <QTranslator>
 #include <cstdio>
+#include <sys/resource.h>
 
 #include "common/LatencyProbe.h"
 #include "evolution/EvolutionPanel.h"
@@ -205,10 +206,21 @@ int main(int argc, char* argv[]) {
                                  const double s = static_cast<double>(jobClock.elapsed()) / 1000.0;
                                  const double gens = static_cast<double>(config.generations) *
                                                      config.runs;
+                                 // CPU seconds of this (the GUI) thread and of the process.
+                                 auto cpuS = [](int who) {
+                                     rusage u{};
+                                     getrusage(who, &u);
+                                     return static_cast<double>(u.ru_utime.tv_sec +
+                                                                u.ru_stime.tv_sec) +
+                                            1e-6 * static_cast<double>(u.ru_utime.tv_usec +
+                                                                       u.ru_stime.tv_usec);
+                                 };
                                  std::printf("generations %g in %.3f s: %.4f generations/s; event "
-                                             "loop delay max %lld ms, p99 %.0f ms over %zu ticks%s%s\n",
+                                             "loop delay max %lld ms, p99 %.0f ms over %zu ticks; "
+                                             "CPU: GUI thread %.2f s, process %.2f s%s%s\n",
                                              gens, s, gens / s, probe.maxLatenessMs(),
                                              probe.percentileMs(0.99), probe.ticks(),
+                                             cpuS(RUSAGE_THREAD), cpuS(RUSAGE_SELF),
                                              error.isEmpty() ? "" : "; error: ",
                                              qPrintable(error));
                                  std::fflush(stdout);

@@ -13,10 +13,14 @@
 #include <QScrollBar>
 #include <QSet>
 #include <QStandardPaths>
+#include <QTemporaryDir>
 #include <QTest>
 #include <QUndoStack>
 
 #include "arena/ArenaView.h"
+#include "evolution/EvolutionConfig.h"
+#include "evolution/EvolutionController.h"
+#include "evolution/EvolutionPanel.h"
 #include "mainwindow/MainWindow.h"
 #include "network/NetworkDocument.h"
 #include "network/NetworkEditor.h"
@@ -92,6 +96,7 @@ private slots:
     void asksBeforeDiscardingAnUnsavedWorld();
     void asksBeforeQuittingWithUnsavedWork();
     void defaultLayoutNeedsNoHorizontalScrolling();
+    void plotsRefreshLessOftenWhileEvolving();
 };
 
 namespace {
@@ -309,6 +314,27 @@ void TestMainWindow::grabIsNotBlank() {
     QVERIFY2(colours.size() > 20, "the window looks blank");
     // The arena view has a real share of the window.
     QVERIFY(w.arenaView().width() > 400 && w.arenaView().height() > 400);
+}
+
+void TestMainWindow::plotsRefreshLessOftenWhileEvolving() {
+    // Painting on the GUI thread takes CPU from the evolution threads, so the live plots slow
+    // down while a job runs and return to ~30 Hz when it ends.
+    MainWindow w(builtinWorld(QStringLiteral("arena")), avoider());
+    w.show();
+    QCOMPARE(w.livePlots().replotInterval(), LivePlots::kDefaultReplotIntervalMs);
+    QTemporaryDir dir;
+    EvolutionConfig c;
+    c.runs = 1;
+    c.populationSize = 10;
+    c.generations = 1000;
+    c.evaluation.steps = 50;
+    EvolutionController& ctl = w.evolutionPanel().controller();
+    QVERIFY(ctl.start(c, builtinWorld(QStringLiteral("arena")), dir.filePath(QStringLiteral("job")),
+                      1, false));
+    QCOMPARE(w.livePlots().replotInterval(), LivePlots::kBusyReplotIntervalMs);
+    ctl.stop();
+    QTRY_COMPARE_WITH_TIMEOUT(ctl.state(), EvolutionController::State::Idle, 30000);
+    QCOMPARE(w.livePlots().replotInterval(), LivePlots::kDefaultReplotIntervalMs);
 }
 
 QTEST_MAIN(TestMainWindow)

@@ -31,6 +31,8 @@
 namespace arbib {
 
 namespace {
+constexpr int kChartIntervalMs = 250;
+
 QString coefficientMeaning(int k) {
     if (k < 8)
         return QCoreApplication::translate("arbib::EvolutionPanel", "IR sensor %1 sum").arg(k);
@@ -99,6 +101,9 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
     connect(&controller_, &EvolutionController::generationDone, this,
             &EvolutionPanel::generationDone);
     connect(&controller_, &EvolutionController::jobEnded, this, &EvolutionPanel::jobEnded);
+    chartTimer_.setSingleShot(true);
+    chartTimer_.setInterval(kChartIntervalMs);
+    connect(&chartTimer_, &QTimer::timeout, this, &EvolutionPanel::replotCharts);
     stateChanged(EvolutionController::State::Idle);
 }
 
@@ -210,6 +215,7 @@ QWidget* EvolutionPanel::buildCharts() {
     lv->setContentsMargins(0, 0, 0, 0);
     generationsList_ = new QListWidget;
     generationsList_->setObjectName(QStringLiteral("generationsList"));
+    generationsList_->setUniformItemSizes(true);  // one row per generation: no relayout cost
     lv->addWidget(generationsList_);
     load_ = new QPushButton(tr("Load Best into Editor"));
     load_->setObjectName(QStringLiteral("loadBestButton"));
@@ -379,7 +385,8 @@ void EvolutionPanel::generationDone(const GenerationReport& r) {
     fitness_->graph(2)->addData(x, s.min);
     size_->graph(0)->addData(x, s.meanNeurons);
     size_->graph(1)->addData(x, s.meanSynapses);
-    replotCharts();
+    if (!chartTimer_.isActive())
+        chartTimer_.start();
     generationsList_->addItem(tr("run %1, generation %2: best %3")
                                   .arg(r.progress.run)
                                   .arg(s.generation)
@@ -406,6 +413,8 @@ void EvolutionPanel::resetCharts() {
 }
 
 void EvolutionPanel::jobEnded(bool finished, const QString& error) {
+    chartTimer_.stop();
+    replotCharts();
     if (!error.isEmpty()) {
         status_->setText(tr("Failed: %1").arg(error));
         QMessageBox::critical(this, tr("Evolution failed"), error);

@@ -1,4 +1,5 @@
 #pragma once
+#include <QTimer>
 #include <QWidget>
 #include <vector>
 
@@ -92,6 +93,9 @@ private:
     QListWidget* generationsList_ = nullptr;
     QPushButton* load_ = nullptr;
     EvolutionConfig base_;  ///< the fields the form does not show come from here
+    /// The charts replot at most every kChartIntervalMs (generations can come 15 times a
+    /// second, and the GUI thread's painting is taken from the evolution threads).
+    QTimer chartTimer_;
 };
 
 }  // namespace arbib

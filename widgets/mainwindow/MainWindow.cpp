@@ -41,6 +41,7 @@ namespace arbib {
 namespace {
 constexpr int kMaxRecent = 8;
 constexpr int kWatchIntervalMs = 4000;
+constexpr int kBusyReadoutIntervalMs = 100;
 // Bumped when the default dock arrangement changes, so an old saved layout is not restored.
 constexpr int kLayoutVersion = 2;
 const QString kRecentNetworks = QStringLiteral("recent/networks");
@@ -137,6 +138,18 @@ MainWindow::MainWindow(const World& world, const Network& network, QWidget* pare
     connect(worldDoc_, &WorldDocument::robotStartEdited, real_, &RealRobotRunner::setStart);
     connect(worldDoc_->undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
     connect(evolution_, &EvolutionPanel::watchBest, this, &MainWindow::watchEvolutionBest);
+    // While an evolution runs the live plots refresh at ~5 Hz instead of ~30 Hz, so that the
+    // evolution keeps at least 90 % of its headless throughput (docs/workbench.md).
+    connect(&evolution_->controller(), &EvolutionController::stateChanged, plots_,
+            [this](EvolutionController::State st) {
+                evolving_ = st != EvolutionController::State::Idle;
+                plots_->setReplotInterval(evolving_ ? LivePlots::kBusyReplotIntervalMs
+                                                    : LivePlots::kDefaultReplotIntervalMs);
+            });
+    readoutTimer_.setSingleShot(true);
+    readoutTimer_.setInterval(kBusyReadoutIntervalMs);
+    connect(&readoutTimer_, &QTimer::timeout, this,
+            [this] { showReadouts(pendingReadouts_); });
     watchTimer_.setInterval(kWatchIntervalMs);
     connect(&watchTimer_, &QTimer::timeout, this, &MainWindow::applyPendingBest);
     connect(evolution_, &EvolutionPanel::loadIntoEditor, this, &MainWindow::loadIntoEditor);
@@ -812,6 +825,17 @@ void MainWindow::showSnapshot(const ArenaSnapshot& s) {
     if (realMode_)
         return;  // the real robot's snapshots are shown instead
     arena_->setSnapshot(s);
+    if (evolving_) {
+        pendingReadouts_ = s;
+        if (!readoutTimer_.isActive())
+            readoutTimer_.start();
+        return;
+    }
+    readoutTimer_.stop();
+    showReadouts(s);
+}
+
+void MainWindow::showReadouts(const ArenaSnapshot& s) {
     panel_->setSnapshot(s);
     stepLabel_->setText(tr("Step %1").arg(s.step));
     timeLabel_->setText(tr("t = %1 s").arg(s.timeS, 0, 'f', 2));

@@ -117,6 +117,8 @@ private slots:
     void worldChosen(int index);
     void speedChosen(int index);
     void showSnapshot(const arbib::ArenaSnapshot& snapshot);
+    /// The robot panel and the status bar's step, time and collision labels.
+    void showReadouts(const arbib::ArenaSnapshot& snapshot);
     void showActivity(const arbib::ActivityFrame& frame);
     void showRunning(bool running);
     void showWorld(const arbib::World& world);
@@ -195,6 +197,11 @@ private:
     Network pendingBest_;
     QString pendingBestLabel_;
     QTimer watchTimer_;
+    /// While an evolution runs the numeric readouts follow the simulation at ~10 Hz (the arena
+    /// keeps ~30 Hz): the latest snapshot waits in pendingReadouts_ for readoutTimer_.
+    bool evolving_ = false;
+    QTimer readoutTimer_;
+    ArenaSnapshot pendingReadouts_;
     bool realMode_ = false;
     Network simNetwork_;  ///< what the simulation runs (the edited network or a watched best)
     UnsavedPrompt unsavedPrompt_;

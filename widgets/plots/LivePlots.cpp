@@ -15,6 +15,7 @@
 #include <QSplitter>
 #include <QToolButton>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cmath>
 
 #include "network/DiagramItems.h"
@@ -22,7 +23,6 @@
 namespace arbib {
 
 namespace {
-constexpr int kReplotIntervalMs = 33;  // ~30 Hz at most
 
 QCustomPlot* makePlot(const QString& yLabel) {
     auto* plot = new QCustomPlot;
@@ -121,7 +121,7 @@ LivePlots::LivePlots(QWidget* parent)
     raster_->installEventFilter(this);
 
     for (QCustomPlot* p : {raster_, traces_, sensors_}) p->xAxis->setRange(0.0, windowS_);
-    replotTimer_.setInterval(kReplotIntervalMs);
+    replotTimer_.setInterval(kDefaultReplotIntervalMs);
     connect(&replotTimer_, &QTimer::timeout, this, &LivePlots::replotIfDirty);
     replotTimer_.start();
 }
@@ -315,6 +315,10 @@ void LivePlots::trim() {
     for (QCPGraph* g : sensorGraphs_) g->data()->removeBefore(before);
     leftWheel_->data()->removeBefore(before);
     rightWheel_->data()->removeBefore(before);
+}
+
+void LivePlots::setReplotInterval(int ms) {
+    replotTimer_.setInterval(std::max(1, ms));
 }
 
 void LivePlots::replotIfDirty() {

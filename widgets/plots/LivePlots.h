@@ -37,6 +37,13 @@ public:
     const std::set<int>& tracedNeurons() const { return traced_; }
     /// Seconds of simulated time shown.
     void setWindowSeconds(double s);
+    /// At most one replot per `ms` (33 ms, ~30 Hz, by default). The main window slows the
+    /// plots to kBusyReplotIntervalMs while an evolution runs: every millisecond the GUI
+    /// thread spends painting is taken from the evolution threads.
+    void setReplotInterval(int ms);
+    int replotInterval() const { return replotTimer_.interval(); }
+    static constexpr int kDefaultReplotIntervalMs = 33;
+    static constexpr int kBusyReplotIntervalMs = 200;
 
     QCustomPlot* rasterPlot() const { return raster_; }
     QCustomPlot* tracePlot() const { return traces_; }
