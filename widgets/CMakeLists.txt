@@ -26,7 +26,7 @@ target_sources(arbib-widgets PRIVATE
   network/NetworkDocument.cpp network/NetworkDocument.h
   network/NetworkEditor.cpp network/NetworkEditor.h
   network/PropertyPanel.cpp network/PropertyPanel.h
-  plots/LivePlots.cpp plots/LivePlots.h
+  plots/LivePlots.cpp plots/LivePlots.h plots/PlotLegend.cpp plots/PlotLegend.h
   robot/RobotPanel.cpp robot/RobotPanel.h
   sim/ActivityFrame.h
   sim/SimulationRunner.cpp sim/SimulationRunner.h

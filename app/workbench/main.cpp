@@ -9,6 +9,7 @@
 // `arbib emulate --link /tmp/khepera` makes) instead of the simulated one.
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QDockWidget>
 #include <QFile>
 #include <QElapsedTimer>
 #include <QIcon>
@@ -198,6 +199,11 @@ int main(int argc, char* argv[]) {
                                                     : arbib::EvolutionPanel::defaultOutputDirectory();
         panel.setFormConfig(config);
         panel.setOutputDirectory(out);
+        // The job's charts in front (they share the right-hand dock area with the plots).
+        if (auto* dock = window.findChild<QDockWidget*>(QStringLiteral("evolutionDock"))) {
+            dock->show();
+            dock->raise();
+        }
         const int threads = parser.value(threadsOption).toInt();
         if (parser.isSet(measureOption)) {
             QObject::connect(&panel.controller(), &arbib::EvolutionController::jobEnded, &app,

@@ -25,6 +25,7 @@
 #include <QVBoxLayout>
 
 #include "network/NetworkJson.h"
+#include "plots/PlotLegend.h"
 #include "util/InputError.h"
 #include "world/BuiltinWorlds.h"
 
@@ -184,9 +185,6 @@ QWidget* EvolutionPanel::buildCharts() {
     fitness_->setMinimumHeight(140);
     fitness_->xAxis->setLabel(tr("generation"));
     fitness_->yAxis->setLabel(tr("fitness a_j"));
-    fitness_->legend->setVisible(true);
-    fitness_->legend->setFont(QFont(font().family(), 7));
-    fitness_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
     const QColor colours[3] = {QColor(200, 40, 40), QColor(31, 119, 180), QColor(120, 120, 120)};
     const QString names[3] = {tr("best"), tr("mean"), tr("min")};
     for (int i = 0; i < 3; ++i) {
@@ -198,15 +196,14 @@ QWidget* EvolutionPanel::buildCharts() {
     size_->setMinimumHeight(110);
     size_->xAxis->setLabel(tr("generation"));
     size_->yAxis->setLabel(tr("mean size"));
-    size_->legend->setVisible(true);
-    size_->legend->setFont(QFont(font().family(), 7));
-    size_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
     QCPGraph* neurons = size_->addGraph();
     neurons->setPen(QPen(QColor(44, 160, 44), 1.5));
     neurons->setName(tr("neurons"));
     QCPGraph* synapses = size_->addGraph();
     synapses->setPen(QPen(QColor(148, 103, 189), 1.5));
     synapses->setName(tr("synapses"));
+    placeLegendAbove(fitness_);
+    placeLegendAbove(size_);
     split->addWidget(fitness_);
     split->addWidget(size_);
 
@@ -224,7 +221,7 @@ QWidget* EvolutionPanel::buildCharts() {
     split->addWidget(listBox);
     split->setStretchFactor(0, 3);
     split->setStretchFactor(1, 2);
-    split->setStretchFactor(2, 2);
+    split->setStretchFactor(2, 1);
     v->addWidget(split);
     connect(load_, &QPushButton::clicked, this, &EvolutionPanel::loadSelected);
     connect(generationsList_, &QListWidget::itemDoubleClicked, this, &EvolutionPanel::loadSelected);

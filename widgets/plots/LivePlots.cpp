@@ -19,6 +19,7 @@
 #include <cmath>
 
 #include "network/DiagramItems.h"
+#include "plots/PlotLegend.h"
 
 namespace arbib {
 
@@ -103,21 +104,7 @@ LivePlots::LivePlots(QWidget* parent)
     rebuildSensorGraphs();
     // The legend sits in a row of its own above the traces, laid out left to right, so it
     // never covers the data and the three plots keep the same time axis width.
-    traces_->legend->setVisible(true);
-    traces_->legend->setFont(QFont(font().family(), 7));
-    traces_->legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
-    // One row, no wrap: QCustomPlot 2.1 loses track of items in a wrapped legend.
-    traces_->legend->setWrap(0);
-    traces_->legend->setIconSize(14, 8);
-    traces_->legend->setIconTextPadding(3);
-    traces_->legend->setBorderPen(Qt::NoPen);
-    traces_->legend->setMargins(QMargins(2, 0, 2, 0));
-    traces_->legend->setRowSpacing(0);
-    traces_->axisRect()->insetLayout()->take(traces_->legend);
-    traces_->plotLayout()->insertRow(0);
-    traces_->plotLayout()->addElement(0, 0, traces_->legend);
-    traces_->plotLayout()->setRowStretchFactor(0, 0.001);
-    traces_->plotLayout()->setRowSpacing(0);
+    placeLegendAbove(traces_);
     raster_->installEventFilter(this);
 
     for (QCustomPlot* p : {raster_, traces_, sensors_}) p->xAxis->setRange(0.0, windowS_);
