@@ -23,6 +23,8 @@
 #include "evolution/EvolutionPanel.h"
 #include "mainwindow/MainWindow.h"
 #include "network/NetworkDocument.h"
+#include "network/DiagramItems.h"
+#include "network/DiagramScene.h"
 #include "network/NetworkEditor.h"
 #include "plots/LivePlots.h"
 #include "robot/RobotPanel.h"
@@ -97,6 +99,7 @@ private slots:
     void asksBeforeQuittingWithUnsavedWork();
     void defaultLayoutNeedsNoHorizontalScrolling();
     void plotsRefreshLessOftenWhileEvolving();
+    void diagramFlashesOnlyForTheEditedNetwork();
 };
 
 namespace {
@@ -335,6 +338,29 @@ void TestMainWindow::plotsRefreshLessOftenWhileEvolving() {
     ctl.stop();
     QTRY_COMPARE_WITH_TIMEOUT(ctl.state(), EvolutionController::State::Idle, 30000);
     QCOMPARE(w.livePlots().replotInterval(), LivePlots::kDefaultReplotIntervalMs);
+}
+
+namespace {
+int flashingNeurons(MainWindow& w) {
+    int n = 0;
+    for (QGraphicsItem* item : w.networkEditor().scene()->items())
+        if (auto* neuron = dynamic_cast<NeuronItem*>(item); neuron && neuron->flash() > 0.0)
+            ++n;
+    return n;
+}
+}  // namespace
+
+void TestMainWindow::diagramFlashesOnlyForTheEditedNetwork() {
+    // The diagram shows the edited network; while a watched best drives the simulation its
+    // spikes must not light up the editor's neurons that happen to share their ids.
+    MainWindow w(builtinWorld(QStringLiteral("arena")), avoider());
+    w.show();
+    for (int i = 0; i < 30; ++i) w.stepOnce();
+    QTRY_VERIFY_WITH_TIMEOUT(flashingNeurons(w) > 0, 5000);
+
+    emit w.evolutionPanel().watchBest(avoider(), QStringLiteral("best of generation 0"));
+    for (int i = 0; i < 30; ++i) w.stepOnce();
+    QTRY_COMPARE_WITH_TIMEOUT(flashingNeurons(w), 0, 5000);
 }
 
 QTEST_MAIN(TestMainWindow)

@@ -105,7 +105,7 @@ MainWindow::MainWindow(const World& world, const Network& network, QWidget* pare
     connect(real_, &RealRobotRunner::snapshotReady, this, &MainWindow::showRealSnapshot);
     connect(real_, &RealRobotRunner::activityReady, this, [this](const ActivityFrame& frame) {
         if (realMode_)
-            feedActivity(frame);
+            feedActivity(frame, true);
     });
     connect(real_, &RealRobotRunner::statusChanged, this, &MainWindow::showRealStatus);
     connect(real_, &RealRobotRunner::runningChanged, this, [this](bool running) {
@@ -455,6 +455,7 @@ void MainWindow::createStatusBar() {
 
 void MainWindow::documentNetworkChanged() {
     simNetwork_ = netDoc_->network();
+    simRunsEditedNetwork_ = true;
     runner_->setNetwork(netDoc_->network());
     real_->setNetwork(netDoc_->network());
     plots_->setNetwork(netDoc_->network());
@@ -479,6 +480,7 @@ void MainWindow::applyPendingBest() {
     }
     // The real robot always runs the edited network; the watched best drives the simulation.
     simNetwork_ = pendingBest_;
+    simRunsEditedNetwork_ = false;
     runner_->setNetwork(pendingBest_);
     if (!realMode_) {
         plots_->setNetwork(pendingBest_);
@@ -846,11 +848,15 @@ void MainWindow::showReadouts(const ArenaSnapshot& s) {
 
 void MainWindow::showActivity(const ActivityFrame& frame) {
     if (!realMode_)
-        feedActivity(frame);
+        feedActivity(frame, simRunsEditedNetwork_);
 }
 
-void MainWindow::feedActivity(const ActivityFrame& frame) {
+void MainWindow::feedActivity(const ActivityFrame& frame, bool diagramNetwork) {
     plots_->addFrame(frame);
+    if (!diagramNetwork) {
+        netEditor_->scene()->setActivity({});
+        return;
+    }
     std::vector<int> fired;
     fired.reserve(frame.spikes.size());
     for (const SpikeEvent& s : frame.spikes) fired.push_back(s.neuronId);

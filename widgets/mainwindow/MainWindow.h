@@ -144,7 +144,9 @@ private:
     void updateSensorDisplayAction();
     bool maybeSaveNetwork();
     bool maybeSaveWorld();
-    void feedActivity(const arbib::ActivityFrame& frame);
+    /// Feeds the plots; the diagram flashes the fired neurons only when `diagramNetwork` (the
+    /// frame comes from the network shown in the editor, not from a watched best).
+    void feedActivity(const arbib::ActivityFrame& frame, bool diagramNetwork);
     void showRealSnapshot(const arbib::ArenaSnapshot& snapshot);
     void showRealStatus(const arbib::RealRobotStatus& status);
     void enterRealMode(const RobotConnectionSettings& settings);
@@ -204,6 +206,7 @@ private:
     ArenaSnapshot pendingReadouts_;
     bool realMode_ = false;
     Network simNetwork_;  ///< what the simulation runs (the edited network or a watched best)
+    bool simRunsEditedNetwork_ = true;
     UnsavedPrompt unsavedPrompt_;
     ConnectionPrompt connectionPrompt_;
 };
