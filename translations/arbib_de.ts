@@ -58,6 +58,50 @@
         <source>Asking %1 for its version…</source>
         <translation>Frage %1 nach seiner Version…</translation>
     </message>
+    <message>
+        <source>Khepera II (fitted to the calibration table)</source>
+        <translation>Khepera II (an die Kalibriertabelle angepasst)</translation>
+    </message>
+    <message>
+        <source>None (raw values)</source>
+        <translation>Keine (Rohwerte)</translation>
+    </message>
+    <message>
+        <source>How the robot&apos;s raw sensor values map to the values the network was evolved with (docs/serial.md)</source>
+        <translation>Wie die rohen Sensorwerte des Roboters auf die Werte abgebildet werden, mit denen das Netz evolviert wurde (docs/serial.md)</translation>
+    </message>
+    <message>
+        <source>File…</source>
+        <translation>Datei…</translation>
+    </message>
+    <message>
+        <source>Use an arbib-calibration JSON file</source>
+        <translation>Eine arbib-calibration-JSON-Datei verwenden</translation>
+    </message>
+    <message>
+        <source>&amp;Calibration:</source>
+        <translation>&amp;Kalibrierung:</translation>
+    </message>
+    <message>
+        <source> units (8 mm/s each)</source>
+        <translation> Einheiten (je 8 mm/s)</translation>
+    </message>
+    <message>
+        <source>The D speed sent at a full motor command</source>
+        <translation>Die D-Geschwindigkeit bei vollem Motorbefehl</translation>
+    </message>
+    <message>
+        <source>&amp;Maximum speed:</source>
+        <translation>&amp;Höchstgeschwindigkeit:</translation>
+    </message>
+    <message>
+        <source>Calibration File</source>
+        <translation>Kalibrierdatei</translation>
+    </message>
+    <message>
+        <source>Calibration (*.json);;All files (*)</source>
+        <translation>Kalibrierung (*.json);;Alle Dateien (*)</translation>
+    </message>
 </context>
 <context>
     <name>arbib::DiagramExport</name>
@@ -749,10 +793,6 @@
         <translation>&lt;p&gt;&lt;b&gt;ARBIB Workbench&lt;/b&gt; %1&lt;/p&gt;&lt;p&gt;Entwickelt, startet und zeigt Nervensysteme aus spikenden Neuronen für einen simulierten Khepera-Roboter, nach French &amp;amp; Damper, GECCO 2001, im Geist von Michels Khepera Simulator.&lt;/p&gt;</translation>
     </message>
     <message>
-        <source>Real Khepera: %1</source>
-        <translation>Echter Khepera: %1</translation>
-    </message>
-    <message>
         <source>St&amp;op</source>
         <translation>Sto&amp;pp</translation>
     </message>
@@ -835,6 +875,10 @@
     <message>
         <source>Collisions: not measured on the real robot</source>
         <translation>Kollisionen: am echten Roboter nicht gemessen</translation>
+    </message>
+    <message>
+        <source>Real Khepera not connected: %1</source>
+        <translation>Echter Khepera nicht verbunden: %1</translation>
     </message>
 </context>
 <context>

@@ -58,6 +58,50 @@
         <source>Asking %1 for its version…</source>
         <translation>Demande de la version à %1…</translation>
     </message>
+    <message>
+        <source>Khepera II (fitted to the calibration table)</source>
+        <translation>Khepera II (ajustée à la table d’étalonnage)</translation>
+    </message>
+    <message>
+        <source>None (raw values)</source>
+        <translation>Aucune (valeurs brutes)</translation>
+    </message>
+    <message>
+        <source>How the robot&apos;s raw sensor values map to the values the network was evolved with (docs/serial.md)</source>
+        <translation>Comment les valeurs brutes des capteurs du robot sont converties en valeurs avec lesquelles le réseau a été évolué (docs/serial.md)</translation>
+    </message>
+    <message>
+        <source>File…</source>
+        <translation>Fichier…</translation>
+    </message>
+    <message>
+        <source>Use an arbib-calibration JSON file</source>
+        <translation>Utiliser un fichier JSON arbib-calibration</translation>
+    </message>
+    <message>
+        <source>&amp;Calibration:</source>
+        <translation>É&amp;talonnage :</translation>
+    </message>
+    <message>
+        <source> units (8 mm/s each)</source>
+        <translation> unités (8 mm/s chacune)</translation>
+    </message>
+    <message>
+        <source>The D speed sent at a full motor command</source>
+        <translation>La vitesse D envoyée pour une commande moteur maximale</translation>
+    </message>
+    <message>
+        <source>&amp;Maximum speed:</source>
+        <translation>Vitesse &amp;maximale :</translation>
+    </message>
+    <message>
+        <source>Calibration File</source>
+        <translation>Fichier d’étalonnage</translation>
+    </message>
+    <message>
+        <source>Calibration (*.json);;All files (*)</source>
+        <translation>Étalonnage (*.json);;Tous les fichiers (*)</translation>
+    </message>
 </context>
 <context>
     <name>arbib::DiagramExport</name>
@@ -749,16 +793,12 @@
         <translation>&lt;p&gt;&lt;b&gt;ARBIB Workbench&lt;/b&gt; %1&lt;/p&gt;&lt;p&gt;Fait évoluer, exécute et montre des systèmes nerveux de neurones impulsionnels pour un robot Khepera simulé, d’après French &amp;amp; Damper, GECCO 2001, dans l’esprit du Khepera Simulator de Michel.&lt;/p&gt;</translation>
     </message>
     <message>
-        <source>Real Khepera: %1</source>
-        <translation>Khepera réel : %1</translation>
-    </message>
-    <message>
         <source>St&amp;op</source>
         <translation>&amp;Arrêter</translation>
     </message>
     <message>
         <source>End the run: the real robot stops (D,0,0) and the next Start is a new run from the start pose; the simulation pauses and resets</source>
-        <translation>Terminer l'essai : le robot réel s'arrête (D,0,0) et le prochain Démarrer commence un nouvel essai depuis la pose de départ ; la simulation se met en pause et revient au départ</translation>
+        <translation>Terminer l&apos;essai : le robot réel s&apos;arrête (D,0,0) et le prochain Démarrer commence un nouvel essai depuis la pose de départ ; la simulation se met en pause et revient au départ</translation>
     </message>
     <message>
         <source>Si&amp;mulated Khepera</source>
@@ -766,7 +806,7 @@
     </message>
     <message>
         <source>The network drives the simulated Khepera in the arena</source>
-        <translation>Le réseau pilote le Khepera simulé dans l'arène</translation>
+        <translation>Le réseau pilote le Khepera simulé dans l&apos;arène</translation>
     </message>
     <message>
         <source>Re&amp;al Khepera</source>
@@ -790,7 +830,7 @@
     </message>
     <message>
         <source>The network has unsaved changes. Save them first?</source>
-        <translation>Le réseau a des modifications non enregistrées. Les enregistrer d'abord ?</translation>
+        <translation>Le réseau a des modifications non enregistrées. Les enregistrer d&apos;abord ?</translation>
     </message>
     <message>
         <source>Unsaved world</source>
@@ -798,7 +838,7 @@
     </message>
     <message>
         <source>The world has unsaved changes. Save them first?</source>
-        <translation>Le monde a des modifications non enregistrées. Les enregistrer d'abord ?</translation>
+        <translation>Le monde a des modifications non enregistrées. Les enregistrer d&apos;abord ?</translation>
     </message>
     <message>
         <source>Start or pause the real robot (Space); pausing stops its motors</source>
@@ -835,6 +875,10 @@
     <message>
         <source>Collisions: not measured on the real robot</source>
         <translation>Collisions : non mesurées sur le robot réel</translation>
+    </message>
+    <message>
+        <source>Real Khepera not connected: %1</source>
+        <translation>Khepera réel non connecté : %1</translation>
     </message>
 </context>
 <context>
@@ -1240,7 +1284,7 @@ Glissez un neurone pour le déplacer ; Maj+glisser d’un neurone à un autre (o
     </message>
     <message>
         <source>The simulated Khepera in the arena drives the plots and values</source>
-        <translation>Le Khepera simulé de l'arène alimente les courbes et les valeurs</translation>
+        <translation>Le Khepera simulé de l&apos;arène alimente les courbes et les valeurs</translation>
     </message>
     <message>
         <source>Real Khepera</source>

@@ -101,6 +101,8 @@ private slots:
     void toggleAsksOnlyWithoutLastSettings();
     void quittingStopsTheRobot();
     void dialogTestButtonShowsTheVersionOrTheError();
+    void maximumSpeedAndCalibrationApply();
+    void unreadableCalibrationStaysSimulated();
 };
 
 void TestRealLink::initTestCase() {
@@ -406,6 +408,55 @@ void TestRealLink::dialogTestButtonShowsTheVersionOrTheError() {
     dialog.findChild<QPushButton*>(QStringLiteral("testButton"))->click();
     QTRY_VERIFY_WITH_TIMEOUT(dialog.testResult().contains(missing), kTimeoutMs);
     QVERIFY(!dialog.testResult().contains(QStringLiteral("BIOS")));
+}
+
+void TestRealLink::maximumSpeedAndCalibrationApply() {
+    Emulator emu;
+    QVERIFY(emu.ok);
+    MainWindow w(builtinWorld(QStringLiteral("arena")), figure2());
+    w.show();
+    RobotConnectionSettings s = settingsFor(emu.path);
+    s.maxSpeedUnits = 4;
+    s.calibration = QStringLiteral("none");
+    w.useRealRobot(s);
+    QVERIFY(w.isRealMode());
+    QCOMPARE(w.realRobot().loop().params().motors.maxUnits, 4);
+    // Raw values pass through: the network reads what the robot reported.
+    w.setRunning(true);
+    QTRY_VERIFY_WITH_TIMEOUT(w.realRobot().stepCount() >= 40, kTimeoutMs);
+    w.setRunning(false);
+    int moving = 0;
+    for (const QByteArray& c : std::as_const(emu.commands)) {
+        if (!c.startsWith("D,"))
+            continue;
+        const QList<QByteArray> f = c.mid(2).split(',');
+        QCOMPARE(f.size(), 2);
+        const int l = f[0].toInt(), r = f[1].toInt();
+        QVERIFY2(std::abs(l) <= 4 && std::abs(r) <= 4, c.constData());
+        moving += (l != 0 || r != 0) ? 1 : 0;
+    }
+    QVERIFY(moving > 0);
+    const RobotStep& last = w.realRobot().loop().lastStep();
+    for (int i = 0; i < kSensorCount; ++i)
+        QCOMPARE(last.model.ir[size_t(i)], last.reading.raw.ir[size_t(i)]);
+    // Kept for the next session.
+    QCOMPARE(RobotConnectionSettings::load().maxSpeedUnits, 4);
+    QCOMPARE(RobotConnectionSettings::load().calibration, QStringLiteral("none"));
+}
+
+void TestRealLink::unreadableCalibrationStaysSimulated() {
+    Emulator emu;
+    QVERIFY(emu.ok);
+    MainWindow w(builtinWorld(QStringLiteral("arena")), figure2());
+    w.show();
+    RobotConnectionSettings s = settingsFor(emu.path);
+    s.calibration = emu.dir.filePath(QStringLiteral("missing-calibration.json"));
+    w.useRealRobot(s);
+    QVERIFY(!w.isRealMode());
+    QVERIFY(w.findChild<QAction*>(QStringLiteral("simulatedModeAction"))->isChecked());
+    QVERIFY2(w.statusBar()->currentMessage().contains(s.calibration),
+             qPrintable(w.statusBar()->currentMessage()));
+    QVERIFY(emu.commands.isEmpty());  // the robot was never contacted
 }
 
 QTEST_MAIN(TestRealLink)

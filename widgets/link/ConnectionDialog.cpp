@@ -2,6 +2,7 @@
 
 #include <QComboBox>
 #include <QDialogButtonBox>
+#include <QFileDialog>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -9,14 +10,20 @@
 #include <QPushButton>
 #include <QSerialPortInfo>
 #include <QSettings>
+#include <QSpinBox>
 #include <QToolButton>
 #include <QVBoxLayout>
+#include <algorithm>
+
+#include "util/InputError.h"
 
 namespace arbib {
 
 namespace {
 const QString kDeviceKey = QStringLiteral("robot/device");
 const QString kBaudKey = QStringLiteral("robot/baud");
+const QString kCalibrationKey = QStringLiteral("robot/calibration");
+const QString kMaxSpeedKey = QStringLiteral("robot/maxSpeed");
 }  // namespace
 
 RobotConnectionSettings RobotConnectionSettings::load() {
@@ -26,6 +33,10 @@ RobotConnectionSettings RobotConnectionSettings::load() {
     const qint32 baud = s.value(kBaudKey, r.baudRate).toInt();
     if (SerialLink::isSupportedBaudRate(baud))
         r.baudRate = baud;
+    r.calibration = s.value(kCalibrationKey, r.calibration).toString();
+    if (r.calibration.isEmpty())
+        r.calibration = QStringLiteral("khepera2");
+    r.maxSpeedUnits = std::clamp(s.value(kMaxSpeedKey, r.maxSpeedUnits).toInt(), 1, 127);
     return r;
 }
 
@@ -33,6 +44,8 @@ void RobotConnectionSettings::save() const {
     QSettings s;
     s.setValue(kDeviceKey, device);
     s.setValue(kBaudKey, baudRate);
+    s.setValue(kCalibrationKey, calibration);
+    s.setValue(kMaxSpeedKey, maxSpeedUnits);
 }
 
 SerialLinkParams RobotConnectionSettings::linkParams() const {
@@ -40,6 +53,12 @@ SerialLinkParams RobotConnectionSettings::linkParams() const {
     p.device = device;
     p.baudRate = baudRate;
     return p;
+}
+
+ControlLoopParams RobotConnectionSettings::loopParams(ControlLoopParams base) const {
+    base.calibration = RobotCalibration::load(calibration);
+    base.motors.maxUnits = maxSpeedUnits;
+    return base;
 }
 
 ConnectionDialog::ConnectionDialog(const RobotConnectionSettings& initial, QWidget* parent)
@@ -77,6 +96,31 @@ ConnectionDialog::ConnectionDialog(const RobotConnectionSettings& initial, QWidg
     for (qint32 rate : SerialLink::supportedBaudRates())
         baud_->addItem(rate == 38400 ? tr("%1 (default)").arg(rate) : QString::number(rate), rate);
     form->addRow(tr("&Baud rate:"), baud_);
+
+    calibration_ = new QComboBox(this);
+    calibration_->setObjectName(QStringLiteral("calibrationBox"));
+    calibration_->addItem(tr("Khepera II (fitted to the calibration table)"),
+                          QStringLiteral("khepera2"));
+    calibration_->addItem(tr("None (raw values)"), QStringLiteral("none"));
+    calibration_->setToolTip(tr("How the robot's raw sensor values map to the values the "
+                                "network was evolved with (docs/serial.md)"));
+    auto* browse = new QToolButton(this);
+    browse->setText(tr("File…"));
+    browse->setToolTip(tr("Use an arbib-calibration JSON file"));
+    connect(browse, &QToolButton::clicked, this, &ConnectionDialog::chooseCalibrationFile);
+    auto* calibrationRow = new QHBoxLayout;
+    calibrationRow->addWidget(calibration_, 1);
+    calibrationRow->addWidget(browse);
+    auto* calibrationLabel = new QLabel(tr("&Calibration:"), this);
+    calibrationLabel->setBuddy(calibration_);
+    form->addRow(calibrationLabel, calibrationRow);
+
+    maxSpeed_ = new QSpinBox(this);
+    maxSpeed_->setObjectName(QStringLiteral("maxSpeedBox"));
+    maxSpeed_->setRange(1, 127);
+    maxSpeed_->setSuffix(tr(" units (8 mm/s each)"));
+    maxSpeed_->setToolTip(tr("The D speed sent at a full motor command"));
+    form->addRow(tr("&Maximum speed:"), maxSpeed_);
     layout->addLayout(form);
 
     auto* testRow = new QHBoxLayout;
@@ -122,6 +166,8 @@ RobotConnectionSettings ConnectionDialog::settings() const {
     RobotConnectionSettings s;
     s.device = port_->currentText().trimmed();
     s.baudRate = baud_->currentData().toInt();
+    s.calibration = calibration_->currentData().toString();
+    s.maxSpeedUnits = maxSpeed_->value();
     return s;
 }
 
@@ -129,6 +175,35 @@ void ConnectionDialog::setSettings(const RobotConnectionSettings& s) {
     port_->setEditText(s.device);
     const int b = baud_->findData(s.baudRate);
     baud_->setCurrentIndex(b >= 0 ? b : baud_->findData(38400));
+    setCalibration(s.calibration);
+    maxSpeed_->setValue(s.maxSpeedUnits);
+}
+
+void ConnectionDialog::setCalibration(const QString& nameOrPath) {
+    int i = calibration_->findData(nameOrPath);
+    if (i < 0) {
+        calibration_->addItem(nameOrPath, nameOrPath);
+        i = calibration_->count() - 1;
+    }
+    calibration_->setCurrentIndex(i);
+}
+
+void ConnectionDialog::chooseCalibrationFile() {
+    const QString path = QFileDialog::getOpenFileName(
+        this, tr("Calibration File"), QString(), tr("Calibration (*.json);;All files (*)"));
+    if (!path.isEmpty())
+        setCalibration(path);
+}
+
+void ConnectionDialog::accept() {
+    try {
+        settings().loopParams({});
+    } catch (const InputError& e) {
+        result_->setStyleSheet(QStringLiteral("color: #b00000;"));
+        result_->setText(e.message());
+        return;
+    }
+    QDialog::accept();
 }
 
 QString ConnectionDialog::testResult() const {

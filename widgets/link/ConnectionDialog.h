@@ -2,24 +2,34 @@
 #include <QDialog>
 #include <memory>
 
+#include "khepera/ControlLoop.h"
 #include "khepera/SerialLink.h"
 
 class QComboBox;
 class QLabel;
 class QPushButton;
+class QSpinBox;
 
 namespace arbib {
 
 /// Where the real Khepera is: a serial device (a listed port or any typed path, such as the
-/// /tmp/khepera symlink `arbib emulate` makes) and the baud rate. Kept in QSettings under
-/// robot/device and robot/baud.
+/// /tmp/khepera symlink `arbib emulate` makes) and the baud rate; and how its values map into
+/// the model: the sensor calibration ("khepera2", the default fitted to the calibration table,
+/// "none", or an arbib-calibration file, as `arbib run --calibration`) and the D speed at a
+/// motor command of 1 (`--max-speed`). Kept in QSettings under robot/device, robot/baud,
+/// robot/calibration and robot/maxSpeed.
 struct RobotConnectionSettings {
     QString device;
     qint32 baudRate = 38400;
+    QString calibration = QStringLiteral("khepera2");
+    int maxSpeedUnits = 10;
 
     static RobotConnectionSettings load();
     void save() const;
     SerialLinkParams linkParams() const;
+    /// `base` with the calibration and the motor maximum applied; throws InputError naming
+    /// the calibration file when it cannot be read.
+    ControlLoopParams loopParams(ControlLoopParams base) const;
 };
 
 /// The real-robot connection dialog: the serial port (chosen from QSerialPortInfo's list or
@@ -35,6 +45,9 @@ public:
     RobotConnectionSettings settings() const;
     void setSettings(const RobotConnectionSettings& s);
 
+    /// OK checks the calibration first: an unreadable file keeps the dialog open with the error.
+    void accept() override;
+
     /// The outcome of the last Test, as shown (empty before the first).
     QString testResult() const;
 
@@ -45,9 +58,13 @@ public slots:
 
 private:
     void testEnded(bool ok, const QString& text);
+    void chooseCalibrationFile();
+    void setCalibration(const QString& nameOrPath);
 
     QComboBox* port_ = nullptr;
     QComboBox* baud_ = nullptr;
+    QComboBox* calibration_ = nullptr;
+    QSpinBox* maxSpeed_ = nullptr;
     QPushButton* testButton_ = nullptr;
     QLabel* result_ = nullptr;
     std::unique_ptr<SerialLink> testLink_;

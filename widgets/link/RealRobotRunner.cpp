@@ -290,4 +290,10 @@ void RealRobotRunner::emitStatus() {
     emit statusChanged(status_);
 }
 
+void RealRobotRunner::setMapping(const RobotCalibration& calibration, int maxSpeedUnits) {
+    params_.calibration = calibration;
+    params_.motors.maxUnits = maxSpeedUnits;
+    loop_->setParams(params_);
+}
+
 }  // namespace arbib

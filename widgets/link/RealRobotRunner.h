@@ -73,6 +73,8 @@ public slots:
     void setNetwork(const arbib::Network& network);
     /// The odometry origin of the next new run (the world's start pose).
     void setStart(const arbib::Pose& start);
+    /// The sensor calibration and the D speed at a full motor command; applied at once.
+    void setMapping(const arbib::RobotCalibration& calibration, int maxSpeedUnits);
 
 signals:
     void snapshotReady(const arbib::ArenaSnapshot& snapshot);

@@ -671,12 +671,32 @@ void MainWindow::editConnection() {
     if (!connectionPrompt_(&settings))
         return;
     settings.save();
+    if (!applyRobotMapping(settings))
+        return;
     if (realMode_)
         real_->connectTo(settings.linkParams());
 }
 
+bool MainWindow::applyRobotMapping(const RobotConnectionSettings& settings) {
+    try {
+        const ControlLoopParams p = settings.loopParams({});
+        real_->setMapping(p.calibration, p.motors.maxUnits);
+        return true;
+    } catch (const InputError& e) {
+        // The dialog checked the file; it can still have gone since (or QSettings be stale).
+        const QString text = tr("Real Khepera not connected: %1").arg(e.message());
+        statusBar()->showMessage(text);
+        robotLabel_->setText(text);
+        return false;
+    }
+}
+
 void MainWindow::enterRealMode(const RobotConnectionSettings& settings) {
     settings.save();
+    if (!applyRobotMapping(settings)) {
+        updateModeActions();  // stays Simulated
+        return;
+    }
     runner_->setRunning(false);
     realMode_ = true;
     panel_->setRealMode(true);

@@ -149,6 +149,9 @@ private:
     void feedActivity(const arbib::ActivityFrame& frame, bool diagramNetwork);
     void showRealSnapshot(const arbib::ArenaSnapshot& snapshot);
     void showRealStatus(const arbib::RealRobotStatus& status);
+    /// Gives the real robot the settings' calibration and maximum speed; false (with the
+    /// error in the status bar) when the calibration file cannot be read.
+    bool applyRobotMapping(const arbib::RobotConnectionSettings& settings);
     void enterRealMode(const RobotConnectionSettings& settings);
     void leaveRealMode();
     void updateModeActions();
