@@ -355,10 +355,6 @@
         <translation>Generation %1: bestes %2, Mittel %3, %4 s</translation>
     </message>
     <message>
-        <source>run %1, generation %2: best %3</source>
-        <translation>Durchlauf %1, Generation %2: bestes %3</translation>
-    </message>
-    <message>
         <source>best of generation %1</source>
         <translation>bestes der Generation %1</translation>
     </message>
@@ -381,6 +377,13 @@
     <message>
         <source>Cannot open the network</source>
         <translation>Netz kann nicht geöffnet werden</translation>
+    </message>
+</context>
+<context>
+    <name>arbib::GenerationListModel</name>
+    <message>
+        <source>run %1, generation %2: best %3</source>
+        <translation>Durchlauf %1, Generation %2: bestes %3</translation>
     </message>
 </context>
 <context>

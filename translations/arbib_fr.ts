@@ -355,10 +355,6 @@
         <translation>Génération %1 : meilleur %2, moyenne %3, %4 s</translation>
     </message>
     <message>
-        <source>run %1, generation %2: best %3</source>
-        <translation>exécution %1, génération %2 : meilleur %3</translation>
-    </message>
-    <message>
         <source>best of generation %1</source>
         <translation>meilleur de la génération %1</translation>
     </message>
@@ -381,6 +377,13 @@
     <message>
         <source>Cannot open the network</source>
         <translation>Impossible d’ouvrir le réseau</translation>
+    </message>
+</context>
+<context>
+    <name>arbib::GenerationListModel</name>
+    <message>
+        <source>run %1, generation %2: best %3</source>
+        <translation>exécution %1, génération %2 : meilleur %3</translation>
     </message>
 </context>
 <context>

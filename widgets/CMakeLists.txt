@@ -12,6 +12,7 @@ target_sources(arbib-widgets PRIVATE
   common/ValueBar.cpp common/ValueBar.h
   evolution/EvolutionController.cpp evolution/EvolutionController.h
   evolution/EvolutionPanel.cpp evolution/EvolutionPanel.h
+  evolution/GenerationListModel.cpp evolution/GenerationListModel.h
   evolution/EvolutionWorker.cpp evolution/EvolutionWorker.h
   figures/Figures.cpp figures/Figures.h
   link/ConnectionDialog.cpp link/ConnectionDialog.h

@@ -336,8 +336,7 @@ bool runReproduction(const EvolutionConfig& config, const World& world,
             return false;
         const QDir runDir(runDirectory(job.outDir, r));
         const int last = config.generations - 1;
-        const Network best = readNetworkFile(
-            runDir.filePath(QStringLiteral("best-gen-%1.json").arg(last, 3, 10, QLatin1Char('0'))));
+        const Network best = readNetworkFile(bestNetworkPath(job.outDir, r, last));
         const FitnessHistory history =
             readFitnessHistory(runDir.filePath(QStringLiteral("stats.csv")));
         ReproductionRunResult result = testBestNetwork(config, world, r, best, options.testSteps);

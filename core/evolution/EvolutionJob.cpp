@@ -94,6 +94,11 @@ QString runDirectory(const QString& outDir, int run) {
     return QDir(outDir).filePath(QStringLiteral("run-%1").arg(run, 2, 10, QLatin1Char('0')));
 }
 
+QString bestNetworkPath(const QString& outDir, int run, int generation) {
+    return QDir(runDirectory(outDir, run))
+        .filePath(QStringLiteral("best-gen-%1.json").arg(generation, 3, 10, QLatin1Char('0')));
+}
+
 JobOutcome runEvolutionJob(const EvolutionConfig& config, const World& world,
                            const EvolutionJobOptions& options, const std::atomic<bool>* cancel,
                            const std::function<void(const EvolutionProgress&)>& progress) {
@@ -183,8 +188,7 @@ JobOutcome runEvolutionJob(const EvolutionConfig& config, const World& world,
             if (cancel != nullptr && cancel->load())
                 return JobOutcome::Cancelled;
             const GenerationStats& s = run->lastStats();
-            const QString bestPath = QDir(runDir).filePath(
-                QStringLiteral("best-gen-%1.json").arg(s.generation, 3, 10, QLatin1Char('0')));
+            const QString bestPath = bestNetworkPath(options.outDir, r, s.generation);
             stats += (statsCsvRow(s) + QLatin1Char('\n')).toUtf8();
             writing = std::async(std::launch::async,
                                  [statsPath, stats, bestPath, best = run->best(), checkpointPath,

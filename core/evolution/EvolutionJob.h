@@ -41,6 +41,8 @@ QString statsCsvHeader();
 QString statsCsvRow(const GenerationStats& s);
 /// Path of run r's directory inside `outDir` ("run-00", ...).
 QString runDirectory(const QString& outDir, int run);
+/// Path of the best network of generation g of run r ("run-00/best-gen-007.json").
+QString bestNetworkPath(const QString& outDir, int run, int generation);
 
 /// Runs (or resumes) all config.runs runs. Throws InputError when outDir holds a job and
 /// neither resume nor force is set, when a resumed job's configuration differs from `config`,

@@ -3,7 +3,7 @@
 // running while it works (latency probe); the files are those of `arbib evolve`.
 #include <QDir>
 #include <QElapsedTimer>
-#include <QListWidget>
+#include <QListView>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -140,11 +140,14 @@ void TestEvolutionWorker::panelChartsEachGeneration() {
     // Any generation's best loads into the editor: the one that was watched live, read back
     // from the job's best-gen file.
     QSignalSpy loaded(&panel, &EvolutionPanel::loadIntoEditor);
-    auto* list = panel.findChild<QListWidget*>(QStringLiteral("generationsList"));
+    auto* list = panel.findChild<QListView*>(QStringLiteral("generationsList"));
     auto* load = panel.findChild<QPushButton*>(QStringLiteral("loadBestButton"));
     QVERIFY(list && load);
-    QCOMPARE(list->count(), 3);
-    list->setCurrentRow(1);
+    QCOMPARE(list->model()->rowCount(), 3);
+    QVERIFY(!load->isEnabled());
+    QVERIFY(list->model()->index(2, 0).data().toString().startsWith(
+        QStringLiteral("run 0, generation 2: best ")));
+    list->setCurrentIndex(list->model()->index(1, 0));
     QVERIFY(load->isEnabled());
     load->click();
     QCOMPARE(loaded.count(), 1);

@@ -103,10 +103,17 @@ private slots:
     void dialogTestButtonShowsTheVersionOrTheError();
     void maximumSpeedAndCalibrationApply();
     void unreadableCalibrationStaysSimulated();
+
+private:
+    QTemporaryDir settingsDir_;
 };
 
 void TestRealLink::initTestCase() {
     QStandardPaths::setTestModeEnabled(true);
+    // Settings of this process only: another build's run of this test at the same time (the
+    // Release and the sanitizer suites) must not clear or overwrite them.
+    QVERIFY(settingsDir_.isValid());
+    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settingsDir_.path());
     QCoreApplication::setOrganizationName(QStringLiteral("ARBIB-tests"));
     QCoreApplication::setApplicationName(QStringLiteral("tst_reallink"));
 }

@@ -12,7 +12,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
-#include <QListWidget>
+#include <QListView>
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
@@ -24,6 +24,7 @@
 #include <QThread>
 #include <QVBoxLayout>
 
+#include "evolution/GenerationListModel.h"
 #include "network/NetworkJson.h"
 #include "plots/PlotLegend.h"
 #include "util/InputError.h"
@@ -210,8 +211,10 @@ QWidget* EvolutionPanel::buildCharts() {
     auto* listBox = new QWidget;
     auto* lv = new QVBoxLayout(listBox);
     lv->setContentsMargins(0, 0, 0, 0);
-    generationsList_ = new QListWidget;
+    generationRows_ = new GenerationListModel(this);
+    generationsList_ = new QListView;
     generationsList_->setObjectName(QStringLiteral("generationsList"));
+    generationsList_->setModel(generationRows_);
     generationsList_->setUniformItemSizes(true);  // one row per generation: no relayout cost
     lv->addWidget(generationsList_);
     load_ = new QPushButton(tr("Load Best into Editor"));
@@ -224,9 +227,9 @@ QWidget* EvolutionPanel::buildCharts() {
     split->setStretchFactor(2, 1);
     v->addWidget(split);
     connect(load_, &QPushButton::clicked, this, &EvolutionPanel::loadSelected);
-    connect(generationsList_, &QListWidget::itemDoubleClicked, this, &EvolutionPanel::loadSelected);
-    connect(generationsList_, &QListWidget::currentRowChanged, this,
-            [this](int row) { load_->setEnabled(row >= 0); });
+    connect(generationsList_, &QListView::doubleClicked, this, &EvolutionPanel::loadSelected);
+    connect(generationsList_->selectionModel(), &QItemSelectionModel::currentChanged, this,
+            [this](const QModelIndex& current) { load_->setEnabled(current.isValid()); });
     return page;
 }
 
@@ -361,8 +364,9 @@ void EvolutionPanel::stateChanged(EvolutionController::State s) {
 }
 
 void EvolutionPanel::generationDone(const GenerationReport& r) {
-    bestPaths_.push_back(r.bestPath);
     const GenerationStats& s = r.progress.stats;
+    generationRows_->setJobDirectory(controller_.outDir());
+    generationRows_->append(r.progress.run, s.generation, s.best);
     const int total = r.progress.runs * r.progress.generations;
     progress_->setRange(0, total);
     progress_->setValue(r.progress.run * r.progress.generations + s.generation + 1);
@@ -376,7 +380,7 @@ void EvolutionPanel::generationDone(const GenerationReport& r) {
                          .arg(s.best, 0, 'g', 5)
                          .arg(s.mean, 0, 'g', 5)
                          .arg(s.wallTimeS, 0, 'f', 2));
-    const double x = static_cast<double>(bestPaths_.size() - 1);
+    const double x = static_cast<double>(generationRows_->rowCount() - 1);
     fitness_->graph(0)->addData(x, s.best);
     fitness_->graph(1)->addData(x, s.mean);
     fitness_->graph(2)->addData(x, s.min);
@@ -384,12 +388,12 @@ void EvolutionPanel::generationDone(const GenerationReport& r) {
     size_->graph(1)->addData(x, s.meanSynapses);
     if (!chartTimer_.isActive())
         chartTimer_.start();
-    generationsList_->addItem(tr("run %1, generation %2: best %3")
-                                  .arg(r.progress.run)
-                                  .arg(s.generation)
-                                  .arg(s.best, 0, 'g', 5));
     if (watch_->isChecked() && !r.best.neurons().empty())
         emit watchBest(r.best, tr("best of generation %1").arg(s.generation));
+}
+
+int EvolutionPanel::chartedGenerations() const {
+    return generationRows_->rowCount();
 }
 
 void EvolutionPanel::replotCharts() {
@@ -401,10 +405,10 @@ void EvolutionPanel::replotCharts() {
 }
 
 void EvolutionPanel::resetCharts() {
-    bestPaths_.clear();
     for (QCustomPlot* p : {fitness_, size_})
         for (int i = 0; i < p->graphCount(); ++i) p->graph(i)->data()->clear();
-    generationsList_->clear();
+    generationRows_->clear();
+    load_->setEnabled(false);
     progress_->setValue(0);
     replotCharts();
 }
@@ -423,10 +427,9 @@ void EvolutionPanel::jobEnded(bool finished, const QString& error) {
 }
 
 void EvolutionPanel::loadSelected() {
-    const int row = generationsList_->currentRow();
-    if (row < 0 || row >= static_cast<int>(bestPaths_.size()))
+    const QString path = generationRows_->bestPath(generationsList_->currentIndex().row());
+    if (path.isEmpty())
         return;
-    const QString& path = bestPaths_[static_cast<std::size_t>(row)];
     try {
         emit loadIntoEditor(readNetworkFile(path), path);
     } catch (const InputError& e) {

@@ -11,13 +11,15 @@ class QCustomPlot;
 class QDoubleSpinBox;
 class QLabel;
 class QLineEdit;
-class QListWidget;
+class QListView;
 class QProgressBar;
 class QPushButton;
 class QSpinBox;
 class QTableWidget;
 
 namespace arbib {
+
+class GenerationListModel;
 
 /// The "Evolution" dock: the run's configuration (population, generations, runs, seed, world,
 /// threads, the fitness coefficients k0..k19, the output directory), Start / Pause / Resume /
@@ -38,7 +40,7 @@ public:
     void setOutputDirectory(const QString& dir);
     int threads() const;
     /// Generations shown in the charts so far.
-    int chartedGenerations() const { return static_cast<int>(bestPaths_.size()); }
+    int chartedGenerations() const;
     QCustomPlot* fitnessPlot() const { return fitness_; }
 
     /// A fresh default output directory under the application data location.
@@ -68,9 +70,6 @@ private:
     void replotCharts();
 
     EvolutionController controller_;
-    /// The best-gen-XXX.json file of every generation shown, in list order. Only the paths: a
-    /// long job's networks stay on disk, so the panel's memory does not grow with them.
-    std::vector<QString> bestPaths_;
 
     QSpinBox* population_ = nullptr;
     QSpinBox* generations_ = nullptr;
@@ -90,7 +89,8 @@ private:
     QLabel* status_ = nullptr;
     QCustomPlot* fitness_ = nullptr;
     QCustomPlot* size_ = nullptr;
-    QListWidget* generationsList_ = nullptr;
+    QListView* generationsList_ = nullptr;
+    GenerationListModel* generationRows_ = nullptr;
     QPushButton* load_ = nullptr;
     EvolutionConfig base_;  ///< the fields the form does not show come from here
     /// The charts replot at most every kChartIntervalMs (generations can come 15 times a

@@ -37,10 +37,7 @@ void EvolutionWorker::run(const EvolutionConfig& config, const World& world,
             config, world, options, cancel_, [&](const EvolutionProgress& p) {
                 GenerationReport report;
                 report.progress = p;
-                report.bestPath = QDir(runDirectory(options.outDir, p.run))
-                                      .filePath(QStringLiteral("best-gen-%1.json")
-                                                    .arg(p.stats.generation, 3, 10,
-                                                         QLatin1Char('0')));
+                report.bestPath = bestNetworkPath(options.outDir, p.run, p.stats.generation);
                 try {
                     report.best = readNetworkFile(report.bestPath);
                 } catch (const InputError&) {
