@@ -16,6 +16,7 @@ namespace arbib {
 namespace {
 
 constexpr double kMarginPx = 12.0;
+constexpr int kTrailPiece = 256;  // points per drawPolyline call of the trail
 constexpr double kMinScale = 20.0;     // px/m: a 1 m arena at least 20 px
 constexpr double kMaxScale = 20000.0;  // px/m: a 55 mm robot ~1100 px
 constexpr double kRayLengthM = 0.05;   // drawn length of an IR ray (display only)
@@ -232,7 +233,12 @@ void ArenaView::paintTrail(QPainter& p) const {
         return;
     p.setPen(cosmeticPen(QColor(40, 110, 200, 120), 1.5));
     p.setBrush(Qt::NoBrush);
-    p.drawPolyline(snapshot_.trail.constData(), static_cast<int>(snapshot_.trail.size()));
+    // In pieces: the raster engine's stroker keeps buffers as large as the longest polyline
+    // it has drawn, so one call for a 20,000-point trail held megabytes for the rest of the
+    // session. Consecutive pieces share their end point, so the line is unbroken.
+    const int n = static_cast<int>(snapshot_.trail.size());
+    for (int first = 0; first < n - 1; first += kTrailPiece - 1)
+        p.drawPolyline(snapshot_.trail.constData() + first, std::min(kTrailPiece, n - first));
 }
 
 void ArenaView::paintRobot(QPainter& p) const {
