@@ -1,7 +1,9 @@
 # arbib-workbench: the GUI executable (window wiring lives in arbib-widgets; this is main and
 # the resources).
-qt_add_executable(arbib-workbench WIN32 main.cpp)
+qt_add_executable(arbib-workbench WIN32 main.cpp
+                  ../cli/SignalWatcher.cpp ../cli/SignalWatcher.h)
 target_link_libraries(arbib-workbench PRIVATE arbib-widgets arbib-warnings)
+target_include_directories(arbib-workbench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(arbib-workbench PRIVATE
                            ARBIB_VERSION="${PROJECT_VERSION}")
 set_target_properties(arbib-workbench PROPERTIES AUTOMOC ON)

@@ -22,6 +22,7 @@
 #include <cstdio>
 #include <sys/resource.h>
 
+#include "cli/SignalWatcher.h"
 #include "common/LatencyProbe.h"
 #include "evolution/EvolutionPanel.h"
 #include "mainwindow/MainWindow.h"
@@ -163,6 +164,17 @@ int main(int argc, char* argv[]) {
     const arbib::Network network = ownNetwork ? arbib::Network{} : defaultNetwork(problem);
 
     arbib::MainWindow window(world, network);
+    // SIGINT / SIGTERM (Ctrl-C in the terminal, a logout, kill): stop a real robot (D,0,0 while
+    // the line still works) and quit without the unsaved-work questions nobody is there to
+    // answer; a running evolution is cancelled and keeps its checkpoints.
+    arbib::cli::SignalWatcher stopSignals;
+    QObject::connect(&stopSignals, &arbib::cli::SignalWatcher::signalled, &app, [&](int) {
+        window.realRobot().disconnectRobot();
+        std::fprintf(stderr, "arbib-workbench: stopped by signal %d%s\n",
+                     stopSignals.lastSignal(),
+                     window.isRealMode() ? "; the real robot was sent D,0,0" : "");
+        QApplication::exit(stopSignals.exitStatus());
+    });
     if (!ownNetwork && problem.isEmpty())
         window.setNetworkSourceName(QStringLiteral("figure2.json"));
     window.restoreSettings();

@@ -4,5 +4,6 @@ arbib_add_test(tst_robotmapping tst_robotmapping.cpp arbib-core)
 arbib_add_test(tst_seriallink tst_seriallink.cpp arbib-core)
 # End to end through the `arbib` executable (emulate + run as processes).
 arbib_add_test(tst_serialcli tst_serialcli.cpp arbib-core)
-target_compile_definitions(tst_serialcli PRIVATE ARBIB_CLI="$<TARGET_FILE:arbib>")
-add_dependencies(tst_serialcli arbib)
+target_compile_definitions(tst_serialcli PRIVATE ARBIB_CLI="$<TARGET_FILE:arbib>"
+                           ARBIB_WORKBENCH="$<TARGET_FILE:arbib-workbench>")
+add_dependencies(tst_serialcli arbib arbib-workbench)

@@ -148,6 +148,37 @@ private slots:
         QCOMPARE(emu.commands().last(), QStringLiteral("D,0,0"));
     }
 
+    void workbenchStopsTheRobotOnSigterm() {
+        // The workbench driving a robot is killed from its terminal: the robot must be left
+        // standing, not driving on with its last D command.
+        QTemporaryDir dir;
+        Emulator emu(dir);
+        QVERIFY(emu.ready());
+        QProcess wb;
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+        env.insert(QStringLiteral("XDG_CONFIG_HOME"), dir.filePath(QStringLiteral("config")));
+        wb.setProcessEnvironment(env);
+        wb.start(QStringLiteral(ARBIB_WORKBENCH),
+                 {QStringLiteral("--robot"), QStringLiteral("serial:") + emu.link()});
+        QVERIFY(wb.waitForStarted(5000));
+        auto driving = [&emu] {
+            for (const QString& c : emu.commands())
+                if (c.startsWith(QStringLiteral("D,")) && c != QStringLiteral("D,0,0"))
+                    return true;
+            return false;
+        };
+        QTRY_VERIFY_WITH_TIMEOUT(driving(), 15000);
+        ::kill(static_cast<pid_t>(wb.processId()), SIGTERM);
+        QVERIFY2(wb.waitForFinished(5000), "the workbench did not exit after SIGTERM");
+        QCOMPARE(wb.exitStatus(), QProcess::NormalExit);
+        QCOMPARE(wb.exitCode(), 128 + SIGTERM);
+        QVERIFY2(QString::fromUtf8(wb.readAllStandardError()).contains(QStringLiteral("D,0,0")),
+                 "no word of the robot being stopped");
+        QTest::qWait(100);
+        QCOMPARE(emu.commands().last(), QStringLiteral("D,0,0"));
+    }
+
     void silentRobotFailsClearly() {
         QTemporaryDir dir;
         Emulator emu(dir, {QStringLiteral("--fault"), QStringLiteral("silent")});
