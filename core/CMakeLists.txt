@@ -7,6 +7,7 @@ target_compile_definitions(arbib-core PUBLIC QT_NO_CAST_FROM_ASCII)
 set_target_properties(arbib-core PROPERTIES AUTOMOC ON POSITION_INDEPENDENT_CODE ON)
 
 add_subdirectory(util)
+add_subdirectory(types)
 add_subdirectory(network)
 add_subdirectory(world)
 add_subdirectory(robot)

@@ -17,3 +17,8 @@ add_subdirectory(core)
 add_subdirectory(widgets)
 add_subdirectory(cli)
 add_subdirectory(fuzz)
+
+# core's layer order (docs/architecture.md), checked on the sources.
+add_test(NAME architecture_layers
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layers.cmake)

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "types/SensorFrame.h"
 #include "util/Rng.h"
 #include "world/BuiltinWorlds.h"
 #include "world/RectGeometry.h"

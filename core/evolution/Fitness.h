@@ -15,7 +15,8 @@
 
 #include "evolution/EvolutionConfig.h"
 #include "network/Network.h"
-#include "robot/SensorFrame.h"
+#include "types/Pose.h"
+#include "types/SensorFrame.h"
 #include "sim/Simulation.h"
 #include "util/Rng.h"
 #include "world/World.h"

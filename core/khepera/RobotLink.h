@@ -14,7 +14,8 @@
 #include <QString>
 #include <cstdint>
 
-#include "robot/SensorFrame.h"
+#include "types/SensorFrame.h"
+#include "types/WheelSpeeds.h"
 
 namespace arbib {
 

@@ -14,7 +14,8 @@
 #include <utility>
 #include <vector>
 
-#include "robot/SensorFrame.h"
+#include "types/Pose.h"
+#include "types/SensorFrame.h"
 
 namespace arbib {
 

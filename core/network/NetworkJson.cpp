@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <initializer_list>
 
-#include "robot/SensorFrame.h"
+#include "types/SensorFrame.h"
 #include "util/AtomicFile.h"
 #include "util/InputError.h"
 #include "util/JsonReader.h"

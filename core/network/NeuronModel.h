@@ -17,7 +17,7 @@
 #include <cmath>
 
 #include "network/Network.h"
-#include "robot/SensorFrame.h"
+#include "types/SensorFrame.h"
 
 namespace arbib {
 

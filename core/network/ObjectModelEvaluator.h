@@ -10,7 +10,7 @@
 
 #include "network/Network.h"
 #include "network/NeuronModel.h"
-#include "robot/SensorFrame.h"
+#include "types/SensorFrame.h"
 
 namespace arbib {
 

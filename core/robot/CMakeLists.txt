@@ -2,5 +2,4 @@ target_sources(arbib-core PRIVATE
   BoxScale.h
   Khepera.cpp Khepera.h
   ObstacleRaster.cpp ObstacleRaster.h
-  SensorFrame.h
 )

@@ -9,7 +9,9 @@
 #include <array>
 #include <memory>
 
-#include "robot/SensorFrame.h"
+#include "types/Pose.h"
+#include "types/SensorFrame.h"
+#include "types/WheelSpeeds.h"
 #include "util/Rng.h"
 #include "world/World.h"
 

@@ -7,7 +7,7 @@
 #include <QString>
 #include <vector>
 
-#include "robot/SensorFrame.h"
+#include "types/Pose.h"
 
 namespace arbib {
 

@@ -8,7 +8,9 @@
 #include <QPointF>
 #include <cstdint>
 
-#include "robot/SensorFrame.h"
+#include "types/Pose.h"
+#include "types/SensorFrame.h"
+#include "types/WheelSpeeds.h"
 
 namespace arbib {
 

@@ -3,7 +3,8 @@
 #include <QPointF>
 #include <QWidget>
 
-#include "robot/SensorFrame.h"
+#include "types/Pose.h"
+#include "types/SensorFrame.h"
 
 namespace arbib {
 

@@ -6,7 +6,8 @@
 #include <utility>
 #include <vector>
 
-#include "robot/SensorFrame.h"
+#include "types/SensorFrame.h"
+#include "types/WheelSpeeds.h"
 #include "sim/Simulation.h"
 
 namespace arbib {

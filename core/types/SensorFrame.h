@@ -4,6 +4,8 @@
 // light[i] ambient light ~50 (bright) .. ~500 (dark), low = bright (command O).
 // Index i is the read-out order of the real robot: 0 left 90 deg, 1 left 45, 2 left 10,
 // 3 right 10, 4 right 45, 5 right 90, 6 back right, 7 back left.
+// A value type shared by the nervous system (network/), the body (robot/) and the links
+// (khepera/), so it sits below all of them (docs/architecture.md).
 #include <array>
 
 namespace arbib {
@@ -13,20 +15,6 @@ constexpr int kSensorCount = 8;
 struct SensorFrame {
     std::array<double, kSensorCount> ir{};
     std::array<double, kSensorCount> light{};
-};
-
-/// Wheel speeds in metres per second (SI), positive = forward.
-struct WheelSpeeds {
-    double left = 0.0;
-    double right = 0.0;
-};
-
-/// Position and heading of the robot in the world frame: metres from the arena's lower-left
-/// corner, x right, y up; theta in radians counter-clockwise from +x.
-struct Pose {
-    double x = 0.0;
-    double y = 0.0;
-    double theta = 0.0;
 };
 
 }  // namespace arbib

@@ -1,0 +1,5 @@
+target_sources(arbib-core PRIVATE
+  Pose.h
+  SensorFrame.h
+  WheelSpeeds.h
+)
