@@ -49,6 +49,17 @@ long long intOption(const QCommandLineParser& p, const QString& name, long long 
     return v;
 }
 
+ContactModel contactOption(const QCommandLineParser& p) {
+    ContactModel model = KheperaParams{}.contact;
+    const QString name = QStringLiteral("contact");
+    if (p.isSet(name) && !contactModelFromString(p.value(name).toLatin1().constData(), model)) {
+        throw InputError(
+            QStringLiteral("--contact"),
+            QStringLiteral("expected ksim, friction or slide, got '%1'").arg(p.value(name)));
+    }
+    return model;
+}
+
 double doubleOption(const QCommandLineParser& p, const QString& name, double min, double max,
                     double fallback) {
     if (!p.isSet(name))

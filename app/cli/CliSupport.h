@@ -24,6 +24,8 @@ long long intOption(const QCommandLineParser& p, const QString& name, long long 
                     long long fallback);
 double doubleOption(const QCommandLineParser& p, const QString& name, double min, double max,
                     double fallback);
+/// The --contact option (ksim, friction or slide; KheperaParams' default when absent).
+ContactModel contactOption(const QCommandLineParser& p);
 /// Applies --runs, --generations, --population and --seed (when given) to `config`, with
 /// their ranges checked (the options `arbib evolve` and `arbib reproduce` share).
 void applyRunSizeOptions(const QCommandLineParser& p, EvolutionConfig& config);

@@ -40,6 +40,9 @@ int emulateCommand(const QStringList& args) {
                  "IR model: khepera2 (default, reads like a real Khepera II) or michel."),
              QStringLiteral("MODEL")},
             {QStringLiteral("no-noise"), QStringLiteral("Switch off sensor and motor noise.")},
+            {QStringLiteral("contact"),
+             QStringLiteral("Contact model: ksim (default), friction or slide."),
+             QStringLiteral("MODEL")},
             {QStringLiteral("log"),
              QStringLiteral("Append every received command to this file, as 't_s command' lines."),
              QStringLiteral("FILE")},
@@ -102,6 +105,7 @@ int emulateCommand(const QStringList& args) {
             vp.robot.sensorNoise = false;
             vp.robot.motorNoise = false;
         }
+        vp.robot.contact = contactOption(p);
         const QString worldArg = p.isSet(QStringLiteral("world")) ? p.value(QStringLiteral("world"))
                                                                   : QStringLiteral("arena");
         const World world = loadWorld(worldArg);

@@ -104,7 +104,7 @@ int reproduceCommand(const QStringList& args) {
         if (!reproductionPresetFromString(presetName, preset)) {
             throw InputError(
                 QStringLiteral("--preset"),
-                QStringLiteral("expected wall or phototaxis, got '%1'").arg(presetName));
+                QStringLiteral("expected wall, phototaxis or paper, got '%1'").arg(presetName));
         }
         const QString outDir = parser.value(QStringLiteral("out"));
 

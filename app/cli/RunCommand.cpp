@@ -177,6 +177,9 @@ int runCommand(const QStringList& args) {
             {QStringLiteral("ir-model"), QStringLiteral("IR model: michel (default) or khepera2."),
              QStringLiteral("MODEL")},
             {QStringLiteral("no-noise"), QStringLiteral("Switch off sensor and motor noise.")},
+            {QStringLiteral("contact"),
+             QStringLiteral("Contact model: ksim (default), friction or slide."),
+             QStringLiteral("MODEL")},
             {QStringLiteral("quiet"), QStringLiteral("Print nothing on success.")},
             {QStringLiteral("robot"),
              QStringLiteral(
@@ -249,6 +252,7 @@ int runCommand(const QStringList& args) {
             params.robot.sensorNoise = false;
             params.robot.motorNoise = false;
         }
+        params.robot.contact = contactOption(p);
         long long steps = intOption(p, QStringLiteral("steps"), 1, 100000000, kDefaultSteps);
         if (p.isSet(QStringLiteral("seconds"))) {
             const double s =

@@ -5,6 +5,7 @@
 #include <QFileInfo>
 #include <QLocale>
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 #include "evolution/EvolutionRun.h"
@@ -34,10 +35,6 @@ double median(std::vector<int> v) {
     return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-QString startPosesName(StartPoses s) {
-    return s == StartPoses::Random ? QStringLiteral("random") : QStringLiteral("world");
-}
-
 /// Removes what an earlier reproduction wrote into outDir, apart from the evolution job, which
 /// runEvolutionJob clears itself.
 void clearReproduction(const QString& outDir) {
@@ -54,8 +51,15 @@ void clearReproduction(const QString& outDir) {
 }  // namespace
 
 QString toString(ReproductionPreset p) {
-    return p == ReproductionPreset::Phototaxis ? QStringLiteral("phototaxis")
-                                               : QStringLiteral("wall");
+    switch (p) {
+        case ReproductionPreset::Phototaxis:
+            return QStringLiteral("phototaxis");
+        case ReproductionPreset::Paper:
+            return QStringLiteral("paper");
+        case ReproductionPreset::Wall:
+            break;
+    }
+    return QStringLiteral("wall");
 }
 
 bool reproductionPresetFromString(const QString& name, ReproductionPreset& out) {
@@ -67,7 +71,21 @@ bool reproductionPresetFromString(const QString& name, ReproductionPreset& out) 
         out = ReproductionPreset::Phototaxis;
         return true;
     }
+    if (name == QLatin1String("paper")) {
+        out = ReproductionPreset::Paper;
+        return true;
+    }
     return false;
+}
+
+std::array<double, 20> paperCoefficients() {
+    std::array<double, 20> k{};
+    for (std::size_t i = 0; i < 8; ++i) k[i] = kPaperIrCoefficient;
+    k[16] = 1.0;
+    k[17] = -1.0;
+    k[18] = 1.0;
+    k[19] = -1.0;
+    return k;
 }
 
 EvolutionConfig presetConfig(ReproductionPreset p) {
@@ -75,6 +93,10 @@ EvolutionConfig presetConfig(ReproductionPreset p) {
     if (p == ReproductionPreset::Phototaxis) {
         c.world = QStringLiteral("lamps");
         for (std::size_t i = 8; i < 16; ++i) c.evaluation.k[i] = kPhototaxisLightCoefficient;
+    }
+    if (p == ReproductionPreset::Paper) {
+        c.evaluation.k = paperCoefficients();
+        c.evaluation.contactCoefficient = 0.0;
     }
     return c;
 }
@@ -124,6 +146,58 @@ FitnessHistory readFitnessHistory(const QString& statsPath) {
     return h;
 }
 
+std::vector<RobustnessTrial> robustnessTrials(const World& world) {
+    const double w = world.width, h = world.height;
+    const double lo = 0.15, hi = 0.85;
+    auto towardsCentre = [&](double x, double y) {
+        return Pose{x, y, std::atan2(0.5 * h - y, 0.5 * w - x)};
+    };
+    std::vector<RobustnessTrial> trials(5);
+    trials[0].name = QStringLiteral("centre");
+    trials[0].start = {0.5 * w, 0.5 * h, 0.0};
+    trials[1].name = QStringLiteral("lower_left");
+    trials[1].start = towardsCentre(lo * w, lo * h);
+    trials[2].name = QStringLiteral("upper_left");
+    trials[2].start = towardsCentre(lo * w, hi * h);
+    trials[3].name = QStringLiteral("upper_right");
+    trials[3].start = towardsCentre(hi * w, hi * h);
+    trials[4].name = QStringLiteral("khepera2");
+    trials[4].start = world.robotStart;
+    trials[4].kheperaII = true;
+    return trials;
+}
+
+Behaviour targetBehaviour(const World& world) {
+    for (const WorldObject& o : world.objects) {
+        if (o.kind == ObjectKind::Lamp && o.lampOn)
+            return Behaviour::Phototaxis;
+    }
+    return Behaviour::WallFollowing;
+}
+
+namespace {
+
+/// The behaviour and contact fraction of `net` run for `steps` from trial.start.
+void runRobustnessTrial(const EvolutionConfig& config, const World& world, std::uint64_t seed,
+                        const Network& net, int steps, RobustnessTrial& trial) {
+    SimulationParams params = evaluationSimulationParams(config.evaluation, seed);
+    if (trial.kheperaII)
+        params.robot.irModel = IrModel::KheperaII;
+    Simulation sim(world, net, params);
+    sim.setPose(trial.start);
+    std::vector<StepRecord> trace;
+    trace.reserve(static_cast<std::size_t>(steps));
+    for (int i = 0; i < steps; ++i) {
+        sim.step();
+        trace.push_back(sim.lastRecord());
+    }
+    const BehaviourReport report = classifyBehaviour(trace, world);
+    trial.behaviour = report.behaviour;
+    trial.collisionFraction = report.measures.collisionFraction;
+}
+
+}  // namespace
+
 ReproductionRunResult testBestNetwork(const EvolutionConfig& config, const World& world, int run,
                                       const Network& best, int steps) {
     ReproductionRunResult r;
@@ -140,6 +214,9 @@ ReproductionRunResult testBestNetwork(const EvolutionConfig& config, const World
     }
     r.report = classifyBehaviour(r.trace, world);
     r.pruning = pruneNetwork(best);
+    r.robustness = robustnessTrials(world);
+    for (RobustnessTrial& t : r.robustness)
+        runRobustnessTrial(config, world, r.seed, best, steps, t);
     return r;
 }
 
@@ -168,13 +245,33 @@ QString summaryCsvHeader() {
         "run,seed,best_fitness,best_so_far,behaviour,neurons_before,neurons_after,"
         "synapses_before,synapses_after,path_length_m,mean_speed_mps,extent_m,"
         "near_wall_fraction,along_wall_m,coverage,total_turn_rad,collision_fraction,"
-        "final_lamp_distance_m");
+        "final_lamp_distance_m,behaviour_centre,behaviour_lower_left,behaviour_upper_left,"
+        "behaviour_upper_right,starts_kept,behaviour_khepera2,collision_fraction_khepera2");
 }
 
-void writeSummary(const QString& outDir, const EvolutionConfig& config,
+namespace {
+
+QString robustnessBehaviour(const ReproductionRunResult& r, std::size_t i) {
+    return i < r.robustness.size() ? toString(r.robustness[i].behaviour) : QString();
+}
+
+/// Starts (the world's and the four of robustnessTrials()) from which the run shows `target`.
+int startsKept(const ReproductionRunResult& r, Behaviour target) {
+    int kept = r.report.behaviour == target ? 1 : 0;
+    for (const RobustnessTrial& t : r.robustness) {
+        if (!t.kheperaII && t.behaviour == target)
+            ++kept;
+    }
+    return kept;
+}
+
+}  // namespace
+
+void writeSummary(const QString& outDir, const EvolutionConfig& config, const World& world,
                   const ReproductionOptions& options,
                   const std::vector<ReproductionRunResult>& results, double wallTimeS) {
     const QDir dir(outDir);
+    const Behaviour target = targetBehaviour(world);
     QString csv = summaryCsvHeader() + QLatin1Char('\n');
     for (const ReproductionRunResult& r : results) {
         const BehaviourMeasures& m = r.report.measures;
@@ -195,7 +292,15 @@ void writeSummary(const QString& outDir, const EvolutionConfig& config,
                            exact(m.coverage),
                            exact(m.totalTurnRad),
                            exact(m.collisionFraction),
-                           m.hasLamps ? exact(m.finalLampDistanceM) : QString()}
+                           m.hasLamps ? exact(m.finalLampDistanceM) : QString(),
+                           robustnessBehaviour(r, 0),
+                           robustnessBehaviour(r, 1),
+                           robustnessBehaviour(r, 2),
+                           robustnessBehaviour(r, 3),
+                           QString::number(startsKept(r, target)),
+                           robustnessBehaviour(r, 4),
+                           r.robustness.size() > 4 ? exact(r.robustness[4].collisionFraction)
+                                                   : QString()}
                    .join(QLatin1Char(',')) +
                QLatin1Char('\n');
     }
@@ -229,6 +334,24 @@ void writeSummary(const QString& outDir, const EvolutionConfig& config,
               ". Behaviours: %1. (Paper: wall-following in 7 of 10 runs, 7 neurons "
               "after pruning.)\n\n")
               .arg(classText.join(QStringLiteral(", ")));
+    int allStarts = 0, underKheperaII = 0, lowContact = 0;
+    for (const auto& r : results) {
+        if (startsKept(r, target) == 5)
+            ++allStarts;
+        if (r.robustness.size() > 4 && r.robustness[4].behaviour == target)
+            ++underKheperaII;
+        if (r.report.behaviour == target && r.report.measures.collisionFraction <= 0.02)
+            ++lowContact;
+    }
+    md += QStringLiteral(
+              "%1 in contact with an obstacle in at most 2 %% of the test steps: %2 of %3 runs. "
+              "**Keeps %1 from 5 of 5 starts in %4 runs; under the Khepera II IR model in %5 "
+              "runs.**\n\n")
+              .arg(toString(target))
+              .arg(lowContact)
+              .arg(n)
+              .arg(allStarts)
+              .arg(underKheperaII);
     md += QStringLiteral(
               "Neuron counts exclude the four motor neurons, as the paper's \"7 neurons\" do. "
               "Each run's final best network was tested for %1 control steps in `%2` from the "
@@ -261,6 +384,24 @@ void writeSummary(const QString& outDir, const EvolutionConfig& config,
                                                          : QStringLiteral("-"));
         md += QLatin1Char('\n');
     }
+    md += QStringLiteral(
+        "\n## Robustness and transfer\n\nThe same network and noise seed from four more "
+        "starts (centre facing +x; lower left, upper left and upper right corner regions, 15 %% "
+        "of the arena from both sides, facing the centre) and from the world's start with the "
+        "Khepera II IR calibration.\n\n| run | world start | centre | lower left | upper left | "
+        "upper right | starts kept | Khepera II | Khepera II collisions |\n"
+        "|---|---|---|---|---|---|---|---|---|\n");
+    for (const auto& r : results) {
+        md += QStringLiteral("| %1 | %2 | %3 | %4 | %5 | %6 | %7 of 5 | %8 | %9 |\n")
+                  .arg(r.run)
+                  .arg(toString(r.report.behaviour), robustnessBehaviour(r, 0),
+                       robustnessBehaviour(r, 1), robustnessBehaviour(r, 2),
+                       robustnessBehaviour(r, 3))
+                  .arg(startsKept(r, target))
+                  .arg(robustnessBehaviour(r, 4), r.robustness.size() > 4
+                                                      ? num(r.robustness[4].collisionFraction, 2)
+                                                      : QString());
+    }
     const EvaluationParams& e = config.evaluation;
     QStringList k;
     for (double v : e.k) k << exact(v);
@@ -270,7 +411,7 @@ void writeSummary(const QString& outDir, const EvolutionConfig& config,
     md += QStringLiteral(
               "- runs %1, generations %2, population %3, master seed %4, world `%5`\n"
               "- evaluation: %6 steps x %7 trials, start poses `%8`, sensor noise %9, motor "
-              "noise %10\n")
+              "noise %10, contact model `%11`, contact coefficient %12, IR saturation %13\n")
               .arg(config.runs)
               .arg(config.generations)
               .arg(config.populationSize)
@@ -278,9 +419,11 @@ void writeSummary(const QString& outDir, const EvolutionConfig& config,
               .arg(config.world)
               .arg(e.steps)
               .arg(e.trials)
-              .arg(startPosesName(e.startPoses),
+              .arg(toString(e.startPoses),
                    e.sensorNoise ? QStringLiteral("on") : QStringLiteral("off"),
-                   e.motorNoise ? QStringLiteral("on") : QStringLiteral("off"));
+                   e.motorNoise ? QStringLiteral("on") : QStringLiteral("off"),
+                   QString::fromLatin1(toString(e.contact)), exact(e.contactCoefficient),
+                   e.ksimSaturation ? QStringLiteral("ksim") : QStringLiteral("noisy"));
     md += QStringLiteral("- coefficients k0..k19: %1\n").arg(k.join(QStringLiteral(", ")));
     md += QStringLiteral("- elites %1, crossover %2, mutation %3 x %4\n")
               .arg(config.eliteCount)
@@ -364,7 +507,7 @@ bool runReproduction(const EvolutionConfig& config, const World& world,
             progress(rp);
         }
     }
-    writeSummary(options.outDir, config, options, results,
+    writeSummary(options.outDir, config, world, options, results,
                  static_cast<double>(timer.elapsed()) / 1000.0);
     return true;
 }

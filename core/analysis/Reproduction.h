@@ -33,8 +33,11 @@ namespace arbib {
 enum class ReproductionPreset {
     Wall,        ///< section 3: obstacle-avoidance fitness in `arena` (the default coefficients)
     Phototaxis,  ///< section 5: the same plus light coefficients rewarding brightness, in `lamps`
+    /// The paper's sign pattern only: every IR coefficient <= 0 (obstacle avoidance), light 0,
+    /// forward spikes > 0, reverse < 0, no contact term; KSim contacts.
+    Paper,
 };
-QString toString(ReproductionPreset p);  ///< "wall", "phototaxis"
+QString toString(ReproductionPreset p);  ///< "wall", "phototaxis", "paper"
 /// Inverse of toString(); false (and `out` untouched) for an unknown name.
 bool reproductionPresetFromString(const QString& name, ReproductionPreset& out);
 
@@ -46,8 +49,14 @@ bool reproductionPresetFromString(const QString& name, ReproductionPreset& out);
 constexpr double kPhototaxisLightCoefficient = -0.01;
 
 /// The evolution configuration of a preset: the defaults (EvolutionConfig{}) for Wall; for
-/// Phototaxis world "lamps" and k8..k15 = kPhototaxisLightCoefficient.
+/// Phototaxis world "lamps" and k8..k15 = kPhototaxisLightCoefficient; for Paper
+/// paperCoefficients() and no contact term (docs/reproduction.md).
 EvolutionConfig presetConfig(ReproductionPreset p);
+
+/// The coefficients of the paper preset: IR k0..k7 = kPaperIrCoefficient (obstacle avoidance,
+/// "bump sensors have a negative coefficient"), light 0, forward spikes +1, reverse -1.
+std::array<double, 20> paperCoefficients();
+constexpr double kPaperIrCoefficient = -0.0005;
 
 struct ReproductionOptions {
     QString outDir;
@@ -58,6 +67,22 @@ struct ReproductionOptions {
     QString preset;         ///< preset name, recorded in summary.md
     QString commandLine;    ///< recorded in summary.md
 };
+
+/// One more test of a run's final best network: from another start pose, or with the real
+/// Khepera II's IR calibration (docs/reproduction.md, "Robustness and transfer").
+struct RobustnessTrial {
+    QString name;  ///< "centre", "lower_left", "upper_left", "upper_right", "khepera2"
+    Pose start;
+    bool kheperaII = false;
+    Behaviour behaviour = Behaviour::Other;
+    double collisionFraction = 0.0;
+};
+
+/// The fixed list of extra start poses: the centre of the arena facing +x, then the three
+/// corner regions other than the built-in worlds' start (15 % of the arena's size from both
+/// sides), each facing the centre, i.e. away from its two nearest walls. Names as in
+/// RobustnessTrial; the Khepera II trial starts from the world's start pose.
+std::vector<RobustnessTrial> robustnessTrials(const World& world);
 
 /// One run's final best network, tested.
 struct ReproductionRunResult {
@@ -71,7 +96,13 @@ struct ReproductionRunResult {
     BehaviourReport report;
     std::vector<StepRecord> trace;  ///< the test run
     std::vector<SpikeEvent> spikes;
+    /// The same network from robustnessTrials(), same steps and noise seed.
+    std::vector<RobustnessTrial> robustness;
 };
+
+/// The behaviour a preset's headline counts: phototaxis in a world with lit lamps, else
+/// wall-following.
+Behaviour targetBehaviour(const World& world);
 
 /// Best and mean a_j per generation, read from a stats.csv.
 struct FitnessHistory {
@@ -103,7 +134,7 @@ int countBehaviour(const std::vector<ReproductionRunResult>& results, Behaviour 
 /// The header of summary.csv, comma-separated.
 QString summaryCsvHeader();
 /// summary.csv and summary.md, both written atomically into outDir.
-void writeSummary(const QString& outDir, const EvolutionConfig& config,
+void writeSummary(const QString& outDir, const EvolutionConfig& config, const World& world,
                   const ReproductionOptions& options,
                   const std::vector<ReproductionRunResult>& results, double wallTimeS);
 

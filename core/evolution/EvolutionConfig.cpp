@@ -30,11 +30,19 @@ void refuseUnknown(const JsonReader& reader, const QJsonObject& obj, const QStri
     }
 }
 
-QString startPosesName(StartPoses s) {
-    return s == StartPoses::Random ? QStringLiteral("random") : QStringLiteral("world");
-}
-
 }  // namespace
+
+QString toString(StartPoses s) {
+    switch (s) {
+        case StartPoses::Random:
+            return QStringLiteral("random");
+        case StartPoses::AwayFromWall:
+            return QStringLiteral("away");
+        case StartPoses::WorldDefault:
+            break;
+    }
+    return QStringLiteral("world");
+}
 
 QString toString(GenomeOperator op) {
     switch (op) {
@@ -91,7 +99,8 @@ bool EvaluationParams::operator==(const EvaluationParams& o) const {
     return steps == o.steps && trials == o.trials && startPoses == o.startPoses && k == o.k &&
            controlPeriodS == o.controlPeriodS && neuronSubsteps == o.neuronSubsteps &&
            maxWheelSpeed == o.maxWheelSpeed && sensorNoise == o.sensorNoise &&
-           motorNoise == o.motorNoise;
+           motorNoise == o.motorNoise && contact == o.contact &&
+           contactCoefficient == o.contactCoefficient && ksimSaturation == o.ksimSaturation;
 }
 
 bool EvolutionConfig::operator==(const EvolutionConfig& o) const {
@@ -129,13 +138,17 @@ QJsonObject evolutionConfigToJson(const EvolutionConfig& c) {
     QJsonObject eval;
     eval.insert(QStringLiteral("steps"), e.steps);
     eval.insert(QStringLiteral("trials"), e.trials);
-    eval.insert(QStringLiteral("start_poses"), startPosesName(e.startPoses));
+    eval.insert(QStringLiteral("start_poses"), toString(e.startPoses));
     eval.insert(QStringLiteral("coefficients"), k);
     eval.insert(QStringLiteral("control_period_s"), e.controlPeriodS);
     eval.insert(QStringLiteral("neuron_substeps"), e.neuronSubsteps);
     eval.insert(QStringLiteral("max_wheel_speed_mps"), e.maxWheelSpeed);
     eval.insert(QStringLiteral("sensor_noise"), e.sensorNoise);
     eval.insert(QStringLiteral("motor_noise"), e.motorNoise);
+    eval.insert(QStringLiteral("contact"), QString::fromLatin1(toString(e.contact)));
+    eval.insert(QStringLiteral("contact_coefficient"), e.contactCoefficient);
+    eval.insert(QStringLiteral("ir_saturation"),
+                e.ksimSaturation ? QStringLiteral("ksim") : QStringLiteral("noisy"));
 
     QJsonObject root;
     root.insert(QStringLiteral("format"), kFormat);
@@ -245,19 +258,22 @@ EvolutionConfig evolutionConfigFromJson(const QJsonObject& root, const QString& 
         const QJsonObject o = r.object(root, p, ep);
         refuseUnknown(r, o, ep,
                       {"steps", "trials", "start_poses", "coefficients", "control_period_s",
-                       "neuron_substeps", "max_wheel_speed_mps", "sensor_noise", "motor_noise"});
+                       "neuron_substeps", "max_wheel_speed_mps", "sensor_noise", "motor_noise",
+                       "contact", "contact_coefficient", "ir_saturation"});
         EvaluationParams& e = c.evaluation;
         e.steps = r.integer(o, ep, QStringLiteral("steps"), 1, 100000000, e.steps);
         e.trials = r.integer(o, ep, QStringLiteral("trials"), 1, 1000, e.trials);
-        const QString sp =
-            r.string(o, ep, QStringLiteral("start_poses"), startPosesName(e.startPoses));
+        const QString sp = r.string(o, ep, QStringLiteral("start_poses"), toString(e.startPoses));
         if (sp == QLatin1String("random")) {
             e.startPoses = StartPoses::Random;
         } else if (sp == QLatin1String("world")) {
             e.startPoses = StartPoses::WorldDefault;
+        } else if (sp == QLatin1String("away")) {
+            e.startPoses = StartPoses::AwayFromWall;
         } else {
-            r.fail(JsonReader::join(ep, QStringLiteral("start_poses")),
-                   QStringLiteral("expected \"world\" or \"random\", found \"%1\"").arg(sp));
+            r.fail(
+                JsonReader::join(ep, QStringLiteral("start_poses")),
+                QStringLiteral("expected \"world\", \"random\" or \"away\", found \"%1\"").arg(sp));
         }
         if (o.contains(QStringLiteral("coefficients"))) {
             const QString kp = JsonReader::join(ep, QStringLiteral("coefficients"));
@@ -284,6 +300,26 @@ EvolutionConfig evolutionConfigFromJson(const QJsonObject& root, const QString& 
             r.number(o, ep, QStringLiteral("max_wheel_speed_mps"), 0.0, 10.0, e.maxWheelSpeed);
         e.sensorNoise = r.boolean(o, ep, QStringLiteral("sensor_noise"), e.sensorNoise);
         e.motorNoise = r.boolean(o, ep, QStringLiteral("motor_noise"), e.motorNoise);
+        const QString cm =
+            r.string(o, ep, QStringLiteral("contact"), QString::fromLatin1(toString(e.contact)));
+        if (!contactModelFromString(cm.toLatin1().constData(), e.contact)) {
+            r.fail(JsonReader::join(ep, QStringLiteral("contact")),
+                   QStringLiteral("expected \"ksim\", \"friction\" or \"slide\", found \"%1\"")
+                       .arg(cm));
+        }
+        e.contactCoefficient = r.number(o, ep, QStringLiteral("contact_coefficient"),
+                                        -kMaxCoefficient, kMaxCoefficient, e.contactCoefficient);
+        const QString sat =
+            r.string(o, ep, QStringLiteral("ir_saturation"),
+                     e.ksimSaturation ? QStringLiteral("ksim") : QStringLiteral("noisy"));
+        if (sat == QLatin1String("ksim")) {
+            e.ksimSaturation = true;
+        } else if (sat == QLatin1String("noisy")) {
+            e.ksimSaturation = false;
+        } else {
+            r.fail(JsonReader::join(ep, QStringLiteral("ir_saturation")),
+                   QStringLiteral("expected \"noisy\" or \"ksim\", found \"%1\"").arg(sat));
+        }
     }
     checkEvolutionConfig(c, source);
     return c;

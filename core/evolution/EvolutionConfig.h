@@ -9,6 +9,8 @@
 #include <array>
 #include <cstdint>
 
+#include "robot/Khepera.h"
+
 namespace arbib {
 
 /// The nine constructive functions of section 2.1, in the order of OperatorWeights.
@@ -53,7 +55,15 @@ struct OperatorParams {
 enum class StartPoses {
     WorldDefault,  ///< every trial starts at the world's robotStart pose
     Random,        ///< per generation, one random clear pose per trial from the run's Rng
+    /// The world's start position, heading away from the nearest arena side (the paper's real
+    /// test: "facing away from the nearest wall").
+    AwayFromWall,
 };
+/// "world", "random", "away".
+QString toString(StartPoses s);
+
+/// Default k_c: the cost of one control step in contact with an obstacle (docs/evolution.md).
+constexpr double kDefaultContactCoefficient = -5.0;
 
 /// The evaluation of section 2.3.
 struct EvaluationParams {
@@ -72,6 +82,16 @@ struct EvaluationParams {
     double maxWheelSpeed = 0.08;
     bool sensorNoise = true;
     bool motorNoise = true;
+    /// How contacts are resolved (docs/robot-model.md): KSim's rule by default, as in the
+    /// paper's simulator.
+    ContactModel contact = ContactModel::KSim;
+    /// k_c, added to a_j for every control step in which the robot bumped (the trace's
+    /// collision column > 0), divided by T like the other terms. 0 in the paper's fitness;
+    /// negative in the default (docs/evolution.md) so that following a wall in contact does
+    /// not pay.
+    double contactCoefficient = kDefaultContactCoefficient;
+    /// KSim's IR noise order (KheperaParams::ksimSaturation).
+    bool ksimSaturation = false;
 
     EvaluationParams();
     bool operator==(const EvaluationParams& o) const;

@@ -10,16 +10,19 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 }  // namespace
 
-void Accumulator::add(const SensorFrame& sensors, const std::array<int, 4>& motorSpikes) {
+void Accumulator::add(const SensorFrame& sensors, const std::array<int, 4>& motorSpikes,
+                      bool bumped) {
     for (int i = 0; i < kSensorCount; ++i) {
         ir[static_cast<std::size_t>(i)] += sensors.ir[static_cast<std::size_t>(i)];
         light[static_cast<std::size_t>(i)] += sensors.light[static_cast<std::size_t>(i)];
     }
     for (std::size_t r = 0; r < 4; ++r) motor[r] += motorSpikes[r];
+    if (bumped)
+        ++contactSteps;
     ++steps;
 }
 
-double Accumulator::scaledValue(const std::array<double, 20>& k) const {
+double Accumulator::scaledValue(const std::array<double, 20>& k, double contactCoefficient) const {
     if (steps <= 0)
         return 0.0;
     double sIr = 0.0, sLight = 0.0;
@@ -29,7 +32,10 @@ double Accumulator::scaledValue(const std::array<double, 20>& k) const {
     }
     const double mLeft = k[16] * motor[0] + k[17] * motor[1];
     const double mRight = k[18] * motor[2] + k[19] * motor[3];
-    return (sIr + sLight + mLeft + mRight) / static_cast<double>(steps);
+    double sum = sIr + sLight + mLeft + mRight;
+    if (contactCoefficient != 0.0)
+        sum += contactCoefficient * static_cast<double>(contactSteps);
+    return sum / static_cast<double>(steps);
 }
 
 SimulationParams evaluationSimulationParams(const EvaluationParams& e, std::uint64_t seed) {
@@ -39,6 +45,8 @@ SimulationParams evaluationSimulationParams(const EvaluationParams& e, std::uint
     p.maxWheelSpeed = e.maxWheelSpeed;
     p.robot.sensorNoise = e.sensorNoise;
     p.robot.motorNoise = e.motorNoise;
+    p.robot.contact = e.contact;
+    p.robot.ksimSaturation = e.ksimSaturation;
     p.seed = seed;
     return p;
 }
@@ -49,7 +57,7 @@ Accumulator runTrialIn(Simulation& sim, const Pose& start, int steps) {
     Accumulator acc;
     for (int s = 0; s < steps; ++s) {
         sim.step();
-        acc.add(sim.lastRecord().sensors, sim.lastMotorSpikes());
+        acc.add(sim.lastRecord().sensors, sim.lastMotorSpikes(), sim.lastRecord().collisions > 0);
     }
     return acc;
 }
@@ -77,7 +85,8 @@ double NetworkEvaluator::evaluate(const Network& net, const std::vector<Pose>& s
     for (std::size_t t = 0; t < starts.size(); ++t) {
         const SimulationParams params = evaluationSimulationParams(params_, Rng::derive(seed, t));
         Simulation sim(world_, net, params);
-        sum += runTrialIn(sim, starts[t], params_.steps).scaledValue(params_.k);
+        sum += runTrialIn(sim, starts[t], params_.steps)
+                   .scaledValue(params_.k, params_.contactCoefficient);
     }
     return sum / static_cast<double>(starts.size());
 }
@@ -101,14 +110,33 @@ Pose randomClearPose(const World& world, double radius, double margin, Rng& rng)
     return world.robotStart;
 }
 
+Pose facingAwayFromNearestWall(const World& world, const Pose& at) {
+    const double toSide[4] = {at.x, world.width - at.x, at.y, world.height - at.y};
+    const double heading[4] = {0.0, kPi, 0.5 * kPi, -0.5 * kPi};  // away from W, E, S, N
+    int nearest = 0;
+    for (int i = 1; i < 4; ++i) {
+        if (toSide[i] < toSide[nearest])
+            nearest = i;
+    }
+    return {at.x, at.y, heading[nearest]};
+}
+
 std::vector<Pose> startPosesFor(const World& world, const EvaluationParams& e, Rng& rng) {
     std::vector<Pose> poses;
     poses.reserve(static_cast<std::size_t>(e.trials));
     const double radius = KheperaParams{}.radius;
     for (int t = 0; t < e.trials; ++t) {
-        poses.push_back(e.startPoses == StartPoses::Random
-                            ? randomClearPose(world, radius, 0.02, rng)
-                            : world.robotStart);
+        switch (e.startPoses) {
+            case StartPoses::Random:
+                poses.push_back(randomClearPose(world, radius, 0.02, rng));
+                break;
+            case StartPoses::AwayFromWall:
+                poses.push_back(facingAwayFromNearestWall(world, world.robotStart));
+                break;
+            case StartPoses::WorldDefault:
+                poses.push_back(world.robotStart);
+                break;
+        }
     }
     return poses;
 }

@@ -4,8 +4,11 @@
 //   R_i  raw IR proximity of sensor i (0..1023, high = near), i = 0..7
 //   L_i  raw ambient light of sensor i (~50 bright .. ~500 dark)
 //   M_lf, M_lr, M_rf, M_rr  spike counts of the four motor neurons
+//   C    control steps in which the robot bumped into something (our addition; k_c = 0 is the
+//        paper's fitness)
 // and the scaled accumulator value of individual j is
-//   a_j = (sum_i k_i R_i + sum_i k_{i+8} L_i + k16 M_lf + k17 M_lr + k18 M_rf + k19 M_rr) / T.
+//   a_j = (sum_i k_i R_i + sum_i k_{i+8} L_i + k16 M_lf + k17 M_lr + k18 M_rf + k19 M_rr
+//          + k_c C) / T.
 // With several trials a_j is the mean over the trials. The selection fitness is
 // F_j = a_j + |min a| (SusSelection::shiftedFitness).
 #include <array>
@@ -15,9 +18,9 @@
 
 #include "evolution/EvolutionConfig.h"
 #include "network/Network.h"
+#include "sim/Simulation.h"
 #include "types/Pose.h"
 #include "types/SensorFrame.h"
-#include "sim/Simulation.h"
 #include "util/Rng.h"
 #include "world/World.h"
 
@@ -28,13 +31,15 @@ struct Accumulator {
     std::array<double, kSensorCount> ir{};     ///< R_i
     std::array<double, kSensorCount> light{};  ///< L_i
     std::array<double, 4> motor{};             ///< M_lf, M_lr, M_rf, M_rr (MotorRole order)
+    std::int64_t contactSteps = 0;             ///< C
     std::int64_t steps = 0;                    ///< T
 
-    /// Adds one control step: the sensor reading the network saw and the motor-neuron
-    /// spikes of that step (Simulation::lastMotorSpikes()).
-    void add(const SensorFrame& sensors, const std::array<int, 4>& motorSpikes);
-    /// a_j for coefficients k0..k19; 0 when no step was accumulated.
-    double scaledValue(const std::array<double, 20>& k) const;
+    /// Adds one control step: the sensor reading the network saw, the motor-neuron spikes of
+    /// that step (Simulation::lastMotorSpikes()) and whether the move bumped.
+    void add(const SensorFrame& sensors, const std::array<int, 4>& motorSpikes,
+             bool bumped = false);
+    /// a_j for coefficients k0..k19 and k_c; 0 when no step was accumulated.
+    double scaledValue(const std::array<double, 20>& k, double contactCoefficient = 0.0) const;
 };
 
 /// The simulation settings of an evaluation, with noise seeded by `seed`.
@@ -55,8 +60,7 @@ double evaluateNetwork(const World& world, const Network& net, const EvaluationP
 class NetworkEvaluator {
 public:
     NetworkEvaluator(const World& world, const EvaluationParams& e);
-    double evaluate(const Network& net, const std::vector<Pose>& starts,
-                    std::uint64_t seed) const;
+    double evaluate(const Network& net, const std::vector<Pose>& starts, std::uint64_t seed) const;
 
 private:
     std::shared_ptr<const KheperaWorldModel> world_;
@@ -67,6 +71,9 @@ private:
 /// obstacle, heading uniform; drawn with `rng`. Falls back to the world's start pose when
 /// 1000 attempts fail.
 Pose randomClearPose(const World& world, double radius, double margin, Rng& rng);
+
+/// `at`'s position, heading straight away from the nearest arena side.
+Pose facingAwayFromNearestWall(const World& world, const Pose& at);
 
 /// The start poses of one generation's trials: the world's start pose for each trial, or
 /// random clear poses drawn from `rng` (the run's generator).

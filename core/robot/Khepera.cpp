@@ -253,6 +253,9 @@ struct KheperaSim::Impl {
     double certX = 0.0, certY = 0.0;
     double certGap = -1.0;
 
+    /// The last move() hit something (KSim's BUMP; see KheperaSim::bumped()).
+    bool bumped = false;
+
     void setModel(std::shared_ptr<const KheperaWorldModel> m) {
         model = std::move(m);
         stamp.assign(model->rects.size(), 0);
@@ -402,6 +405,91 @@ struct KheperaSim::Impl {
         }
         clampToArena();
         return clearanceAt(pose.x, pose.y) >= -10.0 * kPenetrationSlop;
+    }
+
+    /// One overlap of the body with an obstacle or an arena side: the unit normal from the
+    /// obstacle to the body and the separation (m, negative).
+    struct Touch {
+        double nx = 0.0, ny = 0.0, separation = 0.0;
+    };
+
+    /// Counts what the body overlaps by more than the slop at the current pose (arena sides
+    /// included, whether or not the border is solid, as clampToArena() treats them) and gives
+    /// the deepest overlap in `deepest`. Allocates nothing.
+    int overlaps(Touch& deepest) {
+        const double r = params.radius;
+        const World& w = world();
+        int n = 0;
+        auto take = [&](double nx, double ny, double sep) {
+            if (!(sep < -kPenetrationSlop))
+                return;
+            if (n == 0 || sep < deepest.separation)
+                deepest = {nx, ny, sep};
+            ++n;
+        };
+        take(1.0, 0.0, pose.x - r);
+        take(-1.0, 0.0, w.width - pose.x - r);
+        take(0.0, 1.0, pose.y - r);
+        take(0.0, -1.0, w.height - pose.y - r);
+        renewCertificate();
+        if (certainlyClear(r + kContactGap))
+            return n;
+        forNear(pose.x, pose.y, r + kContactGap, [&](int idx) {
+            if (certainlyApart(idx, r))
+                return;
+            double sep = 0.0;
+            b2Vec2 nrm;
+            if (collide(idx, r, sep, nrm))
+                take(static_cast<double>(nrm.x), static_cast<double>(nrm.y), sep);
+        });
+        return n;
+    }
+
+    /// KSim's rule for a step from `start` that hit `touch` (ContactModel::KSim): front or
+    /// back cancels the step, a side hit keeps the new heading `newTheta` and puts the body
+    /// ksimPushBack away from the obstacle, back where it started the step.
+    void ksimBump(const Pose& start, double newTheta, const Touch& touch) {
+        const double c = std::cos(newTheta), s = std::sin(newTheta);
+        // The hit lies towards -normal; its angle from the heading axis decides the class.
+        const double along = -(touch.nx * c + touch.ny * s);
+        if (std::abs(along) >= std::cos(params.ksimFrontHalfAngle)) {
+            pose = start;
+            return;
+        }
+        pose.x = start.x + params.ksimPushBack * touch.nx;
+        pose.y = start.y + params.ksimPushBack * touch.ny;
+        pose.theta = newTheta;
+        Touch other;
+        if (overlaps(other) > 0 && !resolve(kContactIterations)) {
+            pose.x = start.x;
+            pose.y = start.y;
+        }
+    }
+
+    /// Coulomb friction for a substep that started at `before` (ContactModel::Friction): for
+    /// each obstacle overlapped (deepest first, at most four passes) the body is moved back out
+    /// along the contact normal by its penetration, which is the part of the displacement the
+    /// contact stops, and the displacement along the obstacle is shortened by
+    /// frictionCoefficient times that part. What overlap remains is left to resolve().
+    void applyFriction(const Pose& before) {
+        for (int pass = 0; pass < 4; ++pass) {
+            Touch t;
+            if (overlaps(t) == 0)
+                return;
+            const double dx = pose.x - before.x, dy = pose.y - before.y;
+            const double into = dx * t.nx + dy * t.ny;
+            if (!(into < 0.0))
+                return;
+            const double stopped = std::min(-t.separation, -into);
+            const double tx = dx - into * t.nx, ty = dy - into * t.ny;
+            const double slide = std::hypot(tx, ty);
+            const double kept =
+                slide > 0.0 ? std::max(0.0, slide - params.frictionCoefficient * stopped) / slide
+                            : 0.0;
+            const double normal = into + stopped;  // what remains of the approach
+            pose.x = before.x + tx * kept + normal * t.nx;
+            pose.y = before.y + ty * kept + normal * t.ny;
+        }
     }
 
     /// Exact (double) gap between the disc at (x, y) and everything solid.
@@ -692,6 +780,10 @@ SensorFrame KheperaSim::senseWith(const Impl& m, Rng& rng,
             double value = (*sums)[static_cast<std::size_t>(i)];
             if (value < kIrNoiseThreshold) {
                 value = p.sensorNoise ? static_cast<double>(rng.uniformInt(0, 6)) : 0.0;
+            } else if (p.ksimSaturation && value > kIrMax - 1.0) {
+                if (p.sensorNoise)
+                    rng.uniform(0.90, 1.10);  // drawn and unused: the draw order stays fixed
+                value = kIrMax;
             } else {
                 if (p.sensorNoise)
                     value *= rng.uniform(0.90, 1.10);
@@ -761,11 +853,16 @@ int KheperaSim::move(const WheelSpeeds& command, double dt, Rng& rng) {
         w *= rng.uniform(1.0 - p.rotationNoise, 1.0 + p.rotationNoise);
     }
     if (!(dt > 0.0) || !std::isfinite(dt) || !std::isfinite(v) || !std::isfinite(w)) {
-        return m.countContacts();
+        const int n = m.countContacts();
+        m.bumped = n > 0;
+        return n;
     }
+    const Pose start = m.pose;
     const double maxStep = 0.25 * p.radius;
     const int substeps = std::max(1, static_cast<int>(std::ceil(std::abs(v) * dt / maxStep)));
     const double h = dt / substeps;
+    int hits = 0;
+    Impl::Touch hit{};
     for (int k = 0; k < substeps; ++k) {
         const Pose before = m.pose;
         const double th0 = m.pose.theta;
@@ -785,12 +882,54 @@ int KheperaSim::move(const WheelSpeeds& command, double dt, Rng& rng) {
             m.rememberTrig(th1, c1, s1);
         }
         m.pose.theta = wrapAngle(th0 + dth);
+        if (p.contact == ContactModel::KSim) {
+            hits = m.overlaps(hit);
+            if (hits > 0)
+                break;
+            continue;
+        }
+        if (p.contact == ContactModel::Friction)
+            m.applyFriction(before);
         if (!m.resolve(kContactIterations)) {
             m.pose.x = before.x;
             m.pose.y = before.y;
         }
     }
-    return m.countContacts();
+    if (p.contact != ContactModel::KSim) {
+        const int n = m.countContacts();
+        m.bumped = n > 0;
+        return n;
+    }
+    if (hits > 0)
+        m.ksimBump(start, wrapAngle(start.theta + w * dt), hit);
+    m.bumped = hits > 0;
+    return hits;
+}
+
+bool KheperaSim::bumped() const {
+    return d_->bumped;
+}
+
+const char* toString(ContactModel model) {
+    switch (model) {
+        case ContactModel::KSim:
+            return "ksim";
+        case ContactModel::Friction:
+            return "friction";
+        case ContactModel::Slide:
+            return "slide";
+    }
+    return "ksim";
+}
+
+bool contactModelFromString(const char* name, ContactModel& out) {
+    for (ContactModel m : {ContactModel::KSim, ContactModel::Friction, ContactModel::Slide}) {
+        if (std::strcmp(name, toString(m)) == 0) {
+            out = m;
+            return true;
+        }
+    }
+    return false;
 }
 
 }  // namespace arbib

@@ -19,6 +19,28 @@ namespace arbib {
 
 enum class IrModel { Michel1996, KheperaII };
 
+/// What happens when a move would make the body overlap an obstacle (docs/robot-model.md,
+/// "Contacts"). Each is resolved once per move(), i.e. once per control step.
+enum class ContactModel {
+    /// Michel's KSim 2.0 rule (the paper's simulator): a hit within +-22.5 deg of the heading
+    /// or of its reverse (front or back) cancels the whole step, position and heading; any
+    /// other hit (side) discards the step's translation, pushes the body `ksimPushBack` away
+    /// from the obstacle along the contact normal and keeps the step's new heading. The robot
+    /// neither slides nor turns on a front hit and creeps on a side hit.
+    KSim,
+    /// Coulomb friction between body and obstacle: the part of each substep's displacement
+    /// into the obstacle is stopped and the part along it is reduced by `frictionCoefficient`
+    /// times the part stopped (the impulse a rigid contact solver applies with restitution 0).
+    Friction,
+    /// Frictionless push-out along the contact normal: an oblique robot glides along a wall at
+    /// the tangential part of its speed. Kept for comparison with the earlier results.
+    Slide,
+};
+/// "ksim", "friction", "slide".
+const char* toString(ContactModel m);
+/// Inverse of toString(); false (and `out` untouched) for an unknown name.
+bool contactModelFromString(const char* name, ContactModel& out);
+
 struct KheperaParams {
     double radius = 0.0275;    ///< body radius (m), 55 mm diameter
     double wheelBase = 0.053;  ///< distance between the wheels (m), real robot
@@ -28,6 +50,18 @@ struct KheperaParams {
     double translationNoise = 0.10;
     double rotationNoise = 0.05;
     bool lightOcclusion = true;  ///< obstacles between a lamp and a sensor block its light
+    ContactModel contact = ContactModel::KSim;
+    /// KSim side hit: distance (m) the body is pushed away from the obstacle (KSim: 1 mm).
+    double ksimPushBack = 0.001;
+    /// KSim front/back sector: a hit whose direction is within this angle (rad) of the heading
+    /// or of its reverse cancels the step (KSim's octant: 22.5 deg either side).
+    double ksimFrontHalfAngle = 0.39269908169872414;
+    /// Friction: Coulomb coefficient between the body's shell and an obstacle.
+    double frictionCoefficient = 0.5;
+    /// Michel IR noise order. false (default): S x U[0.90, 1.10) then clipped to 1023, so a
+    /// saturated sensor reads 920..1023. true: KSim's order, a sum above 1022 reads exactly
+    /// 1023 and only unsaturated sums get the noise factor (ksim-fidelity.md, section 2).
+    bool ksimSaturation = false;
 };
 
 /// Pose of sensor i in the robot frame (x forward, y left; metres) and its axis (rad).
@@ -91,8 +125,10 @@ public:
     /// other call on this robot.
     SensorFrame sense(Rng& rng);
     /// Drives for `dt` seconds at the commanded wheel speeds (m/s) with motor noise, then
-    /// resolves contacts. Returns the number of obstacles (and border sides) in contact after
-    /// the move; 0 means the robot moved freely. With motorNoise, draws exactly 2 variates per
+    /// resolves contacts by params().contact. Returns the number of obstacles (and border
+    /// sides) touched: under KSim those the attempted move hit (the bump state: the robot ends
+    /// 1 mm off a side hit, not touching), under Friction and Slide those in contact after the
+    /// move; 0 means the robot moved freely. With motorNoise, draws exactly 2 variates per
     /// call: the translation factor, then the rotation factor. Exact arc integration in
     /// substeps of at most radius / 4 of travel; after each substep the body is pushed out of
     /// obstacles (Box2D manifolds) and kept inside the arena, so it never overlaps anything by
@@ -104,6 +140,9 @@ public:
     double clearance() const;
     /// Obstacles and arena sides touching the body (within 0.01 mm) at the current pose.
     int contactCount() const;
+    /// True when the last move() hit something (KSim's BUMP state; under Friction and Slide,
+    /// when the body ended in contact).
+    bool bumped() const;
 
 private:
     struct Impl;

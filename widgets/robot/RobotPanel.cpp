@@ -130,6 +130,13 @@ RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent) {
     wheelGrid->setColumnStretch(1, 1);
     layout->addWidget(wheelBox);
 
+    bump_ = new QLabel(this);
+    bump_->setObjectName(QStringLiteral("bumpIndicator"));
+    bump_->setToolTip(
+        tr("The simulated robot hit an obstacle in the last step (the contact "
+           "model's bump state, as Michel's simulator shows it)"));
+    layout->addWidget(bump_);
+
     pose_ = new QLabel(this);
     pose_->setTextInteractionFlags(Qt::TextSelectableByMouse);
     pose_->setWordWrap(true);
@@ -201,6 +208,11 @@ void RobotPanel::setSnapshot(const ArenaSnapshot& s) {
     motor_->setText(tr("Command: D,%1,%2")
                         .arg(std::lround(s.speeds.left / khepera::kSpeedUnitMps))
                         .arg(std::lround(s.speeds.right / khepera::kSpeedUnitMps)));
+    const bool bump = !real_ && s.contacts > 0;
+    bump_->setText(bump ? tr("(Bump)") : tr("No contact"));
+    bump_->setStyleSheet(bump ? QStringLiteral("color: white; background: #c0392b; padding: 2px")
+                              : QStringLiteral("color: palette(mid); padding: 2px"));
+    bump_->setVisible(!real_);
     pose_->setText((real_ ? tr("Estimated (odometry): x %1 mm, y %2 mm, heading %3°")
                           : tr("x %1 mm, y %2 mm, heading %3°"))
                        .arg(s.pose.x * 1000.0, 0, 'f', 1)

@@ -54,6 +54,7 @@ private:
     std::array<ValueBar*, kSensorCount> light_{};
     std::array<ValueBar*, 2> wheels_{};
     QLabel* pose_ = nullptr;
+    QLabel* bump_ = nullptr;  ///< "(Bump)" while the simulated robot is in contact
     QLabel* motor_ = nullptr;
     QRadioButton* simulated_ = nullptr;
     QRadioButton* realRobot_ = nullptr;

@@ -133,59 +133,97 @@ private slots:
         QTest::addColumn<bool>("noise");
         QTest::addColumn<QByteArray>("traceHash");
         QTest::addColumn<QByteArray>("spikeHash");
+        QTest::addColumn<QString>("contact");
         // 10019 steps (arbib run's default), seed 1. Hashes of the rows of `arbib run --trace
-        // --spikes` recorded before the optimisations (docs/performance.md says how).
+        // --spikes` recorded before the optimisations (docs/performance.md says how), under
+        // the frictionless `slide` contacts of that time, which must still reproduce them.
         QTest::newRow("figure2 arena michel")
             << examplePath(QStringLiteral("figure2.json")) << QStringLiteral("arena") << false
             << true
             << QByteArray("5211c39a478071c5966a7c86fd1fd16c1050278f97f9584faa680707f3100eae")
-            << QByteArray("065573c54dbe12be6aec27135e1b69e710b9158671f91ec696b9f925c275a0d8");
+            << QByteArray("065573c54dbe12be6aec27135e1b69e710b9158671f91ec696b9f925c275a0d8")
+            << QStringLiteral("slide");
         QTest::newRow("figure6 lamps michel")
             << examplePath(QStringLiteral("figure6.json")) << QStringLiteral("lamps") << false
             << true
             << QByteArray("d209b9e7ef74a7525197fb3781548e6aeac3ae53215e11db778435e110780b47")
-            << QByteArray("c66378e4753c1d50c9338a34d2bb8d666aab69aafcecfaaf89fb2fe9d4bfe34e");
+            << QByteArray("c66378e4753c1d50c9338a34d2bb8d666aab69aafcecfaaf89fb2fe9d4bfe34e")
+            << QStringLiteral("slide");
         QTest::newRow("figure6 lamps no noise")
             << examplePath(QStringLiteral("figure6.json")) << QStringLiteral("lamps") << false
             << false
             << QByteArray("577d29fa0823db8e4eaba051f235bf16ddc57f497092c91c16b36d76838aa41a")
-            << QByteArray();
+            << QByteArray() << QStringLiteral("slide");
         QTest::newRow("figure6 lamps kheperaII")
             << examplePath(QStringLiteral("figure6.json")) << QStringLiteral("lamps") << true
             << true
             << QByteArray("5e9f03c33102294ee6284b5f8ba9215fede6501c06007b945c669a56e70068c3")
-            << QByteArray();
+            << QByteArray() << QStringLiteral("slide");
         QTest::newRow("evolved arena michel")
             << dataPath(QStringLiteral("evolved.json")) << QStringLiteral("arena") << false << true
             << QByteArray("e7d45c26b287ad4a28a579f3fba1eff4daedb3f82f666476aeaa53156937306e")
-            << QByteArray("2ea79356c5f3836099ac25754c3923e74797910feb450c78a6b4a6136ca26b84");
+            << QByteArray("2ea79356c5f3836099ac25754c3923e74797910feb450c78a6b4a6136ca26b84")
+            << QStringLiteral("slide");
         QTest::newRow("evolved arena kheperaII")
             << dataPath(QStringLiteral("evolved.json")) << QStringLiteral("arena") << true << true
             << QByteArray("af6352e5fde5dbbd8c2f5f54aa24e98146a6b44554170af46644d09b881b4bbc")
-            << QByteArray();
+            << QByteArray() << QStringLiteral("slide");
         QTest::newRow("bench10 obstacles50 michel")
             << dataPath(QStringLiteral("bench10.json")) << QStringLiteral("cluttered50.json")
             << false << true
             << QByteArray("9e7016b79bbd5318d09d727fb18948ec2a7a167cbd0f3f7a79dd9ac6a18898c0")
-            << QByteArray("e550453770c1cdcd7a8381d3d4fe58df4cb5f0509087926091403b7d54f2eba3");
+            << QByteArray("e550453770c1cdcd7a8381d3d4fe58df4cb5f0509087926091403b7d54f2eba3")
+            << QStringLiteral("slide");
         QTest::newRow("bench10 obstacles50 no noise")
             << dataPath(QStringLiteral("bench10.json")) << QStringLiteral("cluttered50.json")
             << false << false
             << QByteArray("c60354c79a129a4ff6ace53b198270c31ada9e95be1a7b0ce2eec82585ee6d2d")
-            << QByteArray();
+            << QByteArray() << QStringLiteral("slide");
         QTest::newRow("bench10 obstacles50 kheperaII")
             << dataPath(QStringLiteral("bench10.json")) << QStringLiteral("cluttered50.json")
             << true << true
             << QByteArray("57fb4a30b47e0928ff46e05cc324376fa967c2faed19a57eb0a868a2f4d72d84")
-            << QByteArray();
+            << QByteArray() << QStringLiteral("slide");
         QTest::newRow("bench10 lamps michel")
             << dataPath(QStringLiteral("bench10.json")) << QStringLiteral("lamps") << false << true
             << QByteArray("0c7a451cf0751fc2715f5dff6278dbe8205de40e2002ca76c70eb5d4697fd2f9")
-            << QByteArray();
+            << QByteArray() << QStringLiteral("slide");
         QTest::newRow("bench50 arena michel")
             << dataPath(QStringLiteral("bench50.json")) << QStringLiteral("arena") << false << true
             << QByteArray("53c999b844883531b0b6e24586c56dccbbd12e0c027e8739875b2246a0b9abb7")
-            << QByteArray("c18ff46e4c342ea95e1966fa5a7d6f6103945e622fbec514d7f80a52d88e59d7");
+            << QByteArray("c18ff46e4c342ea95e1966fa5a7d6f6103945e622fbec514d7f80a52d88e59d7")
+            << QStringLiteral("slide");
+        // The same runs under the default KSim contacts and under friction (recorded when
+        // the contact models were introduced).
+        QTest::newRow("figure2 arena michel ksim")
+            << examplePath(QStringLiteral("figure2.json")) << QStringLiteral("arena") << false
+            << true
+            << QByteArray("ee1025f82e4639cb70fb751135305a11c47a958748214a38f40d4ec07e5167e1")
+            << QByteArray("af4ecdfaf8391adb3716e579458f711db401df281eae2623beb960daf97d6a77")
+            << QStringLiteral("ksim");
+        QTest::newRow("figure6 lamps michel ksim")
+            << examplePath(QStringLiteral("figure6.json")) << QStringLiteral("lamps") << false
+            << true
+            << QByteArray("23c5fe4700b8b21ecb0c7a8f2b82fd7d701b8a36be524faac7b3d0a0fec53407")
+            << QByteArray("7c12021da4d519c3b34d5045b8f36da3ec6f4f06f223ea0c094da81cced6031c")
+            << QStringLiteral("ksim");
+        QTest::newRow("bench10 obstacles50 no noise ksim")
+            << dataPath(QStringLiteral("bench10.json")) << QStringLiteral("cluttered50.json")
+            << false << false
+            << QByteArray("fd1a3b0594aac33ef69be8e92c179a4f0ef2b28bf3537d5028b862a3fc072bbb")
+            << QByteArray() << QStringLiteral("ksim");
+        // This network never touches a wall: the contact model changes nothing.
+        QTest::newRow("evolved arena michel ksim, no contact")
+            << dataPath(QStringLiteral("evolved.json")) << QStringLiteral("arena") << false << true
+            << QByteArray("e7d45c26b287ad4a28a579f3fba1eff4daedb3f82f666476aeaa53156937306e")
+            << QByteArray("2ea79356c5f3836099ac25754c3923e74797910feb450c78a6b4a6136ca26b84")
+            << QStringLiteral("ksim");
+        QTest::newRow("figure2 arena michel friction")
+            << examplePath(QStringLiteral("figure2.json")) << QStringLiteral("arena") << false
+            << true
+            << QByteArray("8daf73f19659ba7cb133b41d2edf08e11356c5af2c428304301b7ce88316aaf8")
+            << QByteArray("623e817230a21ee24a2496d6ebb11e282dc3f89845cff4808ee7767158df73c7")
+            << QStringLiteral("friction");
     }
     void goldenTraces() {
         QFETCH(QString, network);
@@ -194,8 +232,10 @@ private slots:
         QFETCH(bool, noise);
         QFETCH(QByteArray, traceHash);
         QFETCH(QByteArray, spikeHash);
+        QFETCH(QString, contact);
         SimulationParams p;
         p.seed = 1;
+        QVERIFY(contactModelFromString(contact.toLatin1().constData(), p.robot.contact));
         p.robot.irModel = kheperaII ? IrModel::KheperaII : IrModel::Michel1996;
         p.robot.sensorNoise = noise;
         p.robot.motorNoise = noise;
@@ -305,7 +345,7 @@ private slots:
             double sum = 0.0;
             for (std::size_t t = 0; t < starts.size(); ++t) {
                 const SimulationParams p = evaluationSimulationParams(e, Rng::derive(99, t));
-                sum += runTrial(w, net, p, starts[t], e.steps).scaledValue(e.k);
+                sum += runTrial(w, net, p, starts[t], e.steps).scaledValue(e.k, e.contactCoefficient);
             }
             const double reference = sum / static_cast<double>(starts.size());
             QCOMPARE(evaluator.evaluate(net, starts, 99), reference);

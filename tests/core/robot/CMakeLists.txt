@@ -1,4 +1,6 @@
+arbib_add_test(tst_contactmodel tst_contactmodel.cpp arbib-core)
+target_sources(tst_contactmodel PRIVATE RobotTestSupport.h)
 arbib_add_test(tst_irsensor tst_irsensor.cpp arbib-core)
 arbib_add_test(tst_lightsensor tst_lightsensor.cpp arbib-core)
 arbib_add_test(tst_motion tst_motion.cpp arbib-core)
-set_tests_properties(tst_irsensor tst_lightsensor tst_motion PROPERTIES LABELS robot)
+set_tests_properties(tst_contactmodel tst_irsensor tst_lightsensor tst_motion PROPERTIES LABELS robot)

@@ -5,33 +5,25 @@
 #include <algorithm>
 #include <cmath>
 
+#include "RobotTestSupport.h"
 #include "robot/Khepera.h"
 #include "world/BuiltinWorlds.h"
 #include "world/RectGeometry.h"
 
 using namespace arbib;
+using arbib::test::emptyArena;
+using arbib::test::gap;
 
 namespace {
 
+/// Noise off, and the frictionless `slide` contacts whose push-out these tests describe (the
+/// other contact models are tst_contactmodel's).
 KheperaParams noiseFree() {
     KheperaParams p;
     p.motorNoise = false;
     p.sensorNoise = false;
+    p.contact = ContactModel::Slide;
     return p;
-}
-
-World emptyWorld() {
-    World w;
-    w.robotStart = {0.5, 0.5, 0.0};
-    return w;
-}
-
-/// Independent check: smallest gap between the body and any obstacle or arena side (m).
-double gap(const World& w, const Pose& p, double radius) {
-    double g = std::min(std::min(p.x, w.width - p.x), std::min(p.y, w.height - p.y)) - radius;
-    for (const WorldObject& o : w.objects)
-        g = std::min(g, OrientedRect(o).distanceTo(p.x, p.y) - radius);
-    return g;
 }
 
 double wrap(double a) {
@@ -66,7 +58,7 @@ void TestMotion::straightLine_data() {
 void TestMotion::straightLine() {
     QFETCH(double, theta);
     QFETCH(double, speed);
-    World w = emptyWorld();
+    World w = emptyArena();
     w.robotStart = {0.5 - 0.15 * std::cos(theta) * (speed > 0 ? 1 : -1),
                     0.5 - 0.15 * std::sin(theta) * (speed > 0 ? 1 : -1), theta};
     KheperaSim sim(w, noiseFree());
@@ -83,7 +75,7 @@ void TestMotion::straightLine() {
 }
 
 void TestMotion::spinInPlace() {
-    KheperaSim sim(emptyWorld(), noiseFree());
+    KheperaSim sim(emptyArena(), noiseFree());
     Rng rng(1);
     const double v = 0.05, dt = 0.03;
     const int steps = 300;
@@ -96,7 +88,7 @@ void TestMotion::spinInPlace() {
 
 void TestMotion::arcIsExact() {
     // One long move and many short ones follow the same circle: integration is exact.
-    World w = emptyWorld();
+    World w = emptyArena();
     w.robotStart = {0.5, 0.3, 0.0};
     KheperaSim once(w, noiseFree());
     KheperaSim many(w, noiseFree());
@@ -120,7 +112,7 @@ void TestMotion::motorNoiseBounds() {
     Rng rng(11);
     double lo = 1e9, hi = 0.0;
     for (int i = 0; i < 500; ++i) {
-        KheperaSim sim(emptyWorld(), p);
+        KheperaSim sim(emptyArena(), p);
         sim.move({0.05, 0.05}, 1.0, rng);
         const double d = sim.pose().x - 0.5;
         QVERIFY(d >= 0.9 * 0.05 - 1e-12 && d < 1.1 * 0.05 + 1e-12);
@@ -152,7 +144,7 @@ void TestMotion::drivenIntoWall() {
     QFETCH(double, theta);
     QFETCH(bool, noise);
     QFETCH(int, minContacts);
-    const World w = world.isEmpty() ? emptyWorld() : builtinWorld(world);
+    const World w = world.isEmpty() ? emptyArena() : builtinWorld(world);
     KheperaParams p = noiseFree();
     p.motorNoise = noise;
     KheperaSim sim(w, p);
