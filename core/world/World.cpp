@@ -144,7 +144,7 @@ bool World::operator==(const World& o) const {
         const WorldObject& a = objects[i];
         const WorldObject& b = o.objects[i];
         if (a.id != b.id || a.kind != b.kind || a.x != b.x || a.y != b.y || a.angle != b.angle ||
-            a.length != b.length || a.width != b.width ||
+            a.length != b.length || a.width != b.width || a.solid != b.solid ||
             (a.kind == ObjectKind::Lamp && a.lampOn != b.lampOn)) {
             return false;
         }

@@ -1,9 +1,12 @@
 #pragma once
-// An arena for the simulated Khepera: a rectangle of free floor with obstacles. Every obstacle
-// is an oriented rectangle (walls, bricks, lamps, corks and free rectangles differ in their
-// default size and role). SI units: metres and radians, world frame with the origin at the
-// arena's lower-left corner, x right, y up, angles counter-clockwise from +x.
-// Lamps are both obstacles and light sources (when on). The JSON format is docs/world-format.md.
+// An arena for the simulated Khepera: a rectangle of free floor with objects. Every object is an
+// oriented rectangle (walls, bricks, lamps, corks and free rectangles differ in their default
+// size and role). SI units: metres and radians, world frame with the origin at the arena's
+// lower-left corner, x right, y up, angles counter-clockwise from +x.
+// A solid object (the default) is an obstacle; a non-solid one is only a marker that the robot
+// neither senses nor touches (Michel .world imports: the file's bitmap is the obstacles, its
+// object list the markers). A lit lamp is a light source whether solid or not. The JSON format
+// is docs/world-format.md.
 #include <QString>
 #include <vector>
 
@@ -28,6 +31,8 @@ struct WorldObject {
     double length = 0.05;     ///< m
     double width = 0.02;      ///< m
     bool lampOn = true;       ///< lamps only: emitting light
+    /// An obstacle for the robot's body, IR sensors and light occlusion; false: a marker only.
+    bool solid = true;
 };
 
 class World {

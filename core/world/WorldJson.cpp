@@ -90,7 +90,7 @@ World parseWorld(const QByteArray& data, const QString& source) {
         const QString p = QStringLiteral("%1[%2]").arg(arrPath).arg(i);
         checkKeys(reader, jo, p,
                   {"id", "kind", "x_m", "y_m", "angle_rad", "angle_deg", "length_m", "width_m",
-                   "lamp_on"});
+                   "lamp_on", "solid"});
         WorldObject o;
         o.id = reader.integer(jo, p, QStringLiteral("id"), 1, 2147483647);
         if (ids.contains(o.id)) {
@@ -120,6 +120,7 @@ World parseWorld(const QByteArray& data, const QString& source) {
                         QStringLiteral("only lamps have lamp_on"));
         }
         o.lampOn = reader.boolean(jo, p, QStringLiteral("lamp_on"), true);
+        o.solid = reader.boolean(jo, p, QStringLiteral("solid"), true);
         const Aabb bb = OrientedRect(o).bounds();
         if (bb.minX < -kArenaTolerance || bb.minY < -kArenaTolerance ||
             bb.maxX > w.width + kArenaTolerance || bb.maxY > w.height + kArenaTolerance) {
@@ -165,6 +166,8 @@ QByteArray worldToJson(const World& world) {
         jo.insert(QStringLiteral("width_m"), o.width);
         if (o.kind == ObjectKind::Lamp)
             jo.insert(QStringLiteral("lamp_on"), o.lampOn);
+        if (!o.solid)  // absent = solid, so files of solid objects are written as before
+            jo.insert(QStringLiteral("solid"), false);
         arr.append(jo);
     }
     root.insert(QStringLiteral("objects"), arr);

@@ -1,5 +1,7 @@
-// World JSON: exact round trips of the built-in worlds and of the shipped example files, and a
-// clear InputError (file name + JSON key) for each kind of malformed input.
+// World JSON: exact round trips of the built-in worlds and of the shipped example files (written
+// back byte for byte), the "solid" flag of markers, and a clear InputError (file name + JSON
+// key) for each kind of malformed input.
+#include <QFile>
 #include <QTemporaryDir>
 #include <QtTest>
 #include <cmath>
@@ -33,6 +35,10 @@ private slots:
     void roundTrip();
     void exampleFilesMatchBuiltins_data();
     void exampleFilesMatchBuiltins();
+    void exampleFilesWrittenUnchanged_data();
+    void exampleFilesWrittenUnchanged();
+    void nonSolidObjects_data();
+    void nonSolidObjects();
     void writeAndReadFile();
     void defaultsAndDegrees();
     void loadWorldDispatch();
@@ -103,6 +109,59 @@ void TestWorldJson::exampleFilesMatchBuiltins() {
     QVERIFY(file == builtinWorld(name));
 }
 
+void TestWorldJson::exampleFilesWrittenUnchanged_data() {
+    builtinsAreValid_data();
+}
+
+void TestWorldJson::exampleFilesWrittenUnchanged() {
+    // Files of solid objects carry no "solid" key, so reading and writing one changes nothing.
+    QFETCH(QString, name);
+    QFile f(QStringLiteral(ARBIB_SOURCE_DIR "/examples/worlds/%1.json").arg(name));
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QByteArray bytes = f.readAll();
+    QCOMPARE(worldToJson(parseWorld(bytes, f.fileName())), bytes);
+}
+
+void TestWorldJson::nonSolidObjects_data() {
+    QTest::addColumn<QString>("kind");
+    QTest::addColumn<bool>("solid");
+    QTest::newRow("solid brick") << "brick" << true;
+    QTest::newRow("marker brick") << "brick" << false;
+    QTest::newRow("marker lamp") << "lamp" << false;
+    QTest::newRow("marker cork") << "cork" << false;
+    QTest::newRow("marker rect") << "rect" << false;
+}
+
+void TestWorldJson::nonSolidObjects() {
+    QFETCH(QString, kind);
+    QFETCH(bool, solid);
+    World w;
+    w.name = QStringLiteral("markers");
+    WorldObject o;
+    objectKindFromString(kind, o.kind);
+    o.x = 0.3;
+    o.y = 0.7;
+    o.lampOn = false;
+    o.solid = solid;
+    w.add(o);
+    const QByteArray json = worldToJson(w);
+    QCOMPARE(json.contains("\"solid\": false"), !solid);
+    QVERIFY(!json.contains("\"solid\": true"));
+    const World back = parseWorld(json, QStringLiteral("mem.json"));
+    QCOMPARE(back.objects.at(0).solid, solid);
+    QVERIFY(back == w);
+    QCOMPARE(worldToJson(back), json);
+    // The flag takes part in equality.
+    World other = w;
+    other.objects[0].solid = !solid;
+    QVERIFY(other != w);
+    // Given explicitly as true, it reads as the default.
+    const World explicitSolid = parseWorld(
+        withObject(R"({"id": 1, "kind": "brick", "x_m": 0.5, "y_m": 0.5, "solid": true})"),
+        QStringLiteral("t.json"));
+    QVERIFY(explicitSolid.objects.at(0).solid);
+}
+
 void TestWorldJson::writeAndReadFile() {
     QTemporaryDir dir;
     QVERIFY(dir.isValid());
@@ -119,6 +178,7 @@ void TestWorldJson::defaultsAndDegrees() {
     QVERIFY(std::abs(w.objects[0].angle - 1.5707963267948966) < 1e-15);
     QCOMPARE(w.objects[0].length, defaultSize(ObjectKind::Brick).length);
     QCOMPARE(w.objects[0].width, defaultSize(ObjectKind::Brick).width);
+    QVERIFY(w.objects[0].solid);
     QVERIFY(w.solidBorder);
 }
 
@@ -201,6 +261,9 @@ void TestWorldJson::malformed_data() {
     QTest::newRow("lamp_on on brick")
         << withObject(R"({"id": 1, "kind": "brick", "x_m": 0.5, "y_m": 0.5, "lamp_on": false})")
         << QStringLiteral("objects[0].lamp_on");
+    QTest::newRow("solid not bool")
+        << withObject(R"({"id": 1, "kind": "lamp", "x_m": 0.5, "y_m": 0.5, "solid": "no"})")
+        << QStringLiteral("objects[0].solid");
     QTest::newRow("object not object")
         << withObject("42") << QStringLiteral("objects[0]: expected an object");
     QTest::newRow("start outside")
