@@ -93,17 +93,23 @@ double kheperaIIProximity(double distance) {
 class KheperaWorldModel {
 public:
     explicit KheperaWorldModel(const World& w) : world(w) {
-        raster.build(world);
-        for (std::size_t i = 0; i < world.objects.size(); ++i) {
-            const WorldObject& o = world.objects[i];
+        raster.build(world);  // of the solid objects only
+        for (const WorldObject& o : world.objects) {
+            const bool lit = o.kind == ObjectKind::Lamp && o.lampOn;
+            if (!o.solid) {  // a marker: no obstacle, but a lit lamp still shines
+                if (lit)
+                    litLamps.push_back({{o.x, o.y}, -1, 0.5 * std::hypot(o.length, o.width)});
+                continue;
+            }
             rects.emplace_back(o);
             b2PolygonShape s;
             s.SetAsBox(toBox(0.5 * o.length), toBox(0.5 * o.width));
             s.m_radius = 0.0f;
             shapes.push_back(s);
             shapeAngles.push_back(static_cast<float>(o.angle));
-            if (o.kind == ObjectKind::Lamp && o.lampOn)
-                litLamps.push_back(static_cast<int>(i));
+            if (lit)
+                litLamps.push_back(
+                    {rects.back().centre(), static_cast<int>(rects.size()) - 1, 0.0});
         }
         gridCols = std::max(1, static_cast<int>(std::ceil(world.width / kGridCell)));
         gridRows = std::max(1, static_cast<int>(std::ceil(world.height / kGridCell)));
@@ -135,12 +141,20 @@ public:
         return std::clamp(static_cast<int>(std::floor(y / kGridCell)), 0, gridRows - 1);
     }
 
+    /// A lit lamp: its centre, its index in rects (-1 when not solid) and, when not solid, the
+    /// radius (m) of its circumscribed circle, within which nothing shadows it.
+    struct LitLamp {
+        Vec2 centre;
+        int rect;
+        double ownReach;
+    };
+
     World world;
     ObstacleRaster raster;
-    std::vector<OrientedRect> rects;     // one per world object
+    std::vector<OrientedRect> rects;     // one per solid world object
     std::vector<b2PolygonShape> shapes;  // the same, in Box2D units about their own centre
     std::vector<float> shapeAngles;
-    std::vector<int> litLamps;  // indices into rects
+    std::vector<LitLamp> litLamps;  // in the order of the world's objects
     // Uniform-grid broad phase over the arena (CSR layout).
     int gridCols = 1, gridRows = 1;
     std::vector<int> cellStart, cellItems;
@@ -531,8 +545,8 @@ struct KheperaSim::Impl {
 
     double lightAt(double sx, double sy, double heading) const {
         double value = kLightDark;
-        for (int li : model->litLamps) {
-            const Vec2 lc = model->rects[li].centre();
+        for (const KheperaWorldModel::LitLamp& lamp : model->litLamps) {
+            const Vec2 lc = lamp.centre;
             const double dx = lc.x - sx, dy = lc.y - sy;
             // hypot(dx, dy) >= kLightRange for certain: skip the lamp before paying for hypot.
             const double far = kLightRange * (1.0 + 1e-9);
@@ -544,7 +558,7 @@ struct KheperaSim::Impl {
             const double bearing = wrapAngle(std::atan2(dy, dx) - heading);
             if (std::abs(bearing) > kLightHalfAngle)
                 continue;
-            if (params.lightOcclusion && occluded(li, sx, sy, lc.x, lc.y))
+            if (params.lightOcclusion && occluded(lamp, sx, sy, dist))
                 continue;
             const double d = (kLightRange - dist) / kLightRange;
             value -= std::cos(1.5 * bearing) * d * kLightGain;
@@ -552,11 +566,22 @@ struct KheperaSim::Impl {
         return std::max(value, kLightFloor);
     }
 
-    bool occluded(int lamp, double ax, double ay, double bx, double by) const {
+    /// True when a solid object other than the lamp meets the segment from the sensor (ax, ay),
+    /// `dist` away, to the lamp's centre. For a non-solid lamp the segment stops at its
+    /// circumscribed circle: the pixels that draw a lamp in a Michel world do not shadow it.
+    bool occluded(const KheperaWorldModel::LitLamp& lamp, double ax, double ay, double dist) const {
+        double bx = lamp.centre.x, by = lamp.centre.y;
+        if (lamp.rect < 0) {
+            if (dist <= lamp.ownReach)
+                return false;
+            const double keep = 1.0 - lamp.ownReach / dist;
+            bx = ax + keep * (bx - ax);
+            by = ay + keep * (by - ay);
+        }
         const Aabb seg{std::min(ax, bx), std::min(ay, by), std::max(ax, bx), std::max(ay, by)};
         const std::vector<OrientedRect>& rects = model->rects;
         for (std::size_t i = 0; i < rects.size(); ++i) {
-            if (static_cast<int>(i) == lamp)
+            if (static_cast<int>(i) == lamp.rect)
                 continue;
             if (!rects[i].bounds().overlaps(seg))
                 continue;

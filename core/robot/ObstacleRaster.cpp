@@ -16,6 +16,8 @@ void ObstacleRaster::build(const World& world, double pixelSize) {
     bits_.assign(wordsPerRow_ * static_cast<std::size_t>(rows_), 0);
     outsideIsSolid_ = world.solidBorder;
     for (const WorldObject& o : world.objects) {
+        if (!o.solid)
+            continue;
         const OrientedRect r(o);
         const Aabb& b = r.bounds();
         const int c0 = std::clamp(static_cast<int>(std::floor(b.minX * invPixel_)), 0, cols_ - 1);

@@ -2,8 +2,9 @@
 // A packed bit raster of a world's obstacles at Michel's resolution (2 mm per pixel), used by the
 // Michel 1996 IR model. Pixel (i, j) covers x in [i p, (i+1) p), y in [j p, (j+1) p) with
 // p = pixelSize; it is set when its centre lies inside an obstacle rectangle (an obstacle smaller
-// than a pixel still sets the pixel holding its centre). Points outside the arena read as
-// obstacle when the world's border is solid, as free otherwise. Immutable after build().
+// than a pixel still sets the pixel holding its centre; non-solid objects set none). Points
+// outside the arena read as obstacle when the world's border is solid, as free otherwise.
+// Immutable after build().
 //
 // build() also computes a clearance map: for every pixel, the chessboard (Chebyshev) distance in
 // pixels to the nearest pixel that reads as obstacle (set pixels, and the pixels just outside
