@@ -88,7 +88,10 @@ Pose randomClearPose(const World& world, double radius, double margin, Rng& rng)
         return world.robotStart;
     std::vector<OrientedRect> rects;
     rects.reserve(world.objects.size());
-    for (const WorldObject& o : world.objects) rects.emplace_back(o);
+    for (const WorldObject& o : world.objects) {
+        if (o.solid)
+            rects.emplace_back(o);
+    }
     for (int attempt = 0; attempt < 1000; ++attempt) {
         const double x = rng.uniform(r, world.width - r);
         const double y = rng.uniform(r, world.height - r);

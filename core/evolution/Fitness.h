@@ -15,9 +15,9 @@
 
 #include "evolution/EvolutionConfig.h"
 #include "network/Network.h"
+#include "sim/Simulation.h"
 #include "types/Pose.h"
 #include "types/SensorFrame.h"
-#include "sim/Simulation.h"
 #include "util/Rng.h"
 #include "world/World.h"
 
@@ -55,17 +55,16 @@ double evaluateNetwork(const World& world, const Network& net, const EvaluationP
 class NetworkEvaluator {
 public:
     NetworkEvaluator(const World& world, const EvaluationParams& e);
-    double evaluate(const Network& net, const std::vector<Pose>& starts,
-                    std::uint64_t seed) const;
+    double evaluate(const Network& net, const std::vector<Pose>& starts, std::uint64_t seed) const;
 
 private:
     std::shared_ptr<const KheperaWorldModel> world_;
     EvaluationParams params_;
 };
 
-/// A pose whose disc (robot radius + `margin`) is inside the arena and clear of every
-/// obstacle, heading uniform; drawn with `rng`. Falls back to the world's start pose when
-/// 1000 attempts fail.
+/// A pose whose disc (robot radius + `margin`) is inside the arena and clear of every solid
+/// object (markers do not count), heading uniform; drawn with `rng`. Falls back to the world's
+/// start pose when 1000 attempts fail.
 Pose randomClearPose(const World& world, double radius, double margin, Rng& rng);
 
 /// The start poses of one generation's trials: the world's start pose for each trial, or

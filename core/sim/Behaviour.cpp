@@ -45,7 +45,10 @@ double wrapAngle(double a) {
 
 double distanceToObstacles(const World& world, double x, double y) {
     double d = std::numeric_limits<double>::infinity();
-    for (const WorldObject& o : world.objects) d = std::min(d, rectDistance(o, x, y));
+    for (const WorldObject& o : world.objects) {
+        if (o.solid)
+            d = std::min(d, rectDistance(o, x, y));
+    }
     if (world.solidBorder) {
         d = std::min({d, x, y, world.width - x, world.height - y});
     }

@@ -49,8 +49,8 @@ struct BehaviourRules {
     double robotRadiusM = 0.0275;
 };
 
-/// Distance from point (x, y) to the nearest obstacle surface (walls, bricks, lamps, corks,
-/// rectangles, and the arena border when solid); negative inside an obstacle.
+/// Distance from point (x, y) to the nearest obstacle surface (solid walls, bricks, lamps, corks,
+/// rectangles, and the arena border when solid; markers do not count); negative inside one.
 double distanceToObstacles(const World& world, double x, double y);
 
 BehaviourReport classifyBehaviour(const std::vector<StepRecord>& trace, const World& world,

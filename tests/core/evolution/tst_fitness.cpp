@@ -20,6 +20,8 @@ private slots:
     void handMadeNetworkMatchesHandComputation();
     void trialsAreAveraged();
     void randomStartPosesAreClear();
+    void randomStartPosesIgnoreMarkers_data();
+    void randomStartPosesIgnoreMarkers();
 };
 
 void TestFitness::handMadeAccumulator() {
@@ -177,6 +179,39 @@ void TestFitness::randomStartPosesAreClear() {
             QVERIFY(OrientedRect(o).distanceTo(p.x, p.y) > radius);
         }
     }
+}
+
+void TestFitness::randomStartPosesIgnoreMarkers_data() {
+    QTest::addColumn<bool>("solid");
+    QTest::newRow("solid block") << true;
+    QTest::newRow("marker") << false;
+}
+
+void TestFitness::randomStartPosesIgnoreMarkers() {
+    // A 0.6 m square in the middle of the arena: starts avoid it when it is an obstacle and
+    // may lie on it when it is only a marker.
+    QFETCH(bool, solid);
+    World world;
+    world.robotStart = {0.05, 0.05, 0.0};
+    WorldObject block;
+    block.kind = ObjectKind::Rect;
+    block.x = 0.5;
+    block.y = 0.5;
+    block.length = 0.6;
+    block.width = 0.6;
+    block.solid = solid;
+    world.add(block);
+    Rng rng(22);
+    int onBlock = 0;
+    for (int i = 0; i < 200; ++i) {
+        const Pose p = randomClearPose(world, KheperaParams{}.radius, 0.02, rng);
+        QVERIFY(p.x != world.robotStart.x);  // a free pose was found, no fallback
+        onBlock += OrientedRect(block).contains(p.x, p.y);
+    }
+    if (solid)
+        QCOMPARE(onBlock, 0);
+    else
+        QVERIFY2(onBlock > 50, qPrintable(QString::number(onBlock)));
 }
 
 QTEST_GUILESS_MAIN(TestFitness)

@@ -109,6 +109,13 @@ private slots:
         QVERIFY(std::abs(arbib::distanceToObstacles(w, 0.5, 0.6) - 0.075) < 1e-12);
         QVERIFY(arbib::distanceToObstacles(w, 0.5, 0.5) < 0);
         QVERIFY(std::abs(arbib::distanceToObstacles(w, 0.02, 0.3) - 0.02) < 1e-12);
+        // A marker (non-solid) is no obstacle: the same distances with one over the brick.
+        WorldObject marker = brick;
+        marker.length = 0.3;
+        marker.solid = false;
+        w.objects.push_back(marker);
+        QCOMPARE(arbib::distanceToObstacles(w, 0.6, 0.5), 0.09);
+        QVERIFY(std::abs(arbib::distanceToObstacles(w, 0.5, 0.6) - 0.075) < 1e-12);
     }
 };
 
