@@ -144,6 +144,8 @@ add("michel", "bitmap-not-hex.world", "\n".join(lines[:9] + [lines[9].replace("0
 add("michel", "bitmap-too-long.world", head + "\n" + head.split("\n")[-1] + "\n" + "\n".join(objs), "")
 add("michel", "object-outside.world", head + "\n" + obj_line(f1="1500") + "\n", "")
 add("michel", "blank-lines.world", "\n\n\n\n", "")
+add("michel", "object-type-4.world", head + "\n" + obj_line(f0="4") + "\n", "object type 4")
+add("michel", "type-names-reordered.world", "\n".join([lines[0], lines[1], lines[2], lines[5], lines[6], lines[3], lines[4]] + lines[7:]), "brick, lamp, cork")
 
 # ---- evolution configurations --------------------------------------------------------------
 cfg_ok = json.load(open("tests/fuzz/corpus/config/default.json"))

@@ -11,6 +11,7 @@
 #include "util/AtomicFile.h"
 #include "util/InputError.h"
 #include "world/RectGeometry.h"
+#include "world/WorldJson.h"
 
 namespace arbib {
 
@@ -21,6 +22,13 @@ constexpr int kRows = 500;
 constexpr int kColumns = 500;     // of the 512 bits per row, those inside the 1000 mm world
 constexpr double kPixel = 0.002;  // m
 constexpr double kPi = 3.14159265358979323846;
+
+/// The object type names KSim writes, in the order of their codes.
+constexpr const char* kTypeNames[3] = {"brick", "lamp", "cork"};
+/// Object line type codes (KSim's world.h): brick, lamp on, cork, lamp off.
+constexpr ObjectKind kTypeKinds[4] = {ObjectKind::Brick, ObjectKind::Lamp, ObjectKind::Cork,
+                                      ObjectKind::Lamp};
+constexpr int kLampOff = 3;
 
 /// A cursor over the file that knows its line number.
 class Cursor {
@@ -102,59 +110,94 @@ double parseNumber(const Cursor& cur, const QByteArray& text, const char* what) 
     return v;
 }
 
-/// Set bits of the bitmap as rectangles: row runs, merged downwards while identical.
-void bitmapToRects(const std::vector<quint32>& words, World& w) {
-    struct Open {
-        int startRow;
-    };
-    auto bit = [&words](int row, int col) {
+/// The obstacle bitmap: 16 word columns of 500 rows, pixel column c in bit c % 32 of word column
+/// c / 32; row 0 is the top of the world (y = 1 m).
+struct Bitmap {
+    std::vector<quint32> words =
+        std::vector<quint32>(static_cast<std::size_t>(kWordColumns * kRows));
+    bool bit(int row, int col) const {
         return (words[static_cast<std::size_t>((col / 32) * kRows + row)] >> (col % 32)) & 1u;
-    };
-    std::map<std::pair<int, int>, Open> open;  // (c0, c1) -> first row
+    }
+};
+
+/// Set pixels of columns 0..499 as solid Rect objects: row runs, merged downwards while
+/// identical. Ids are given in order (World::add's search for a free id would be quadratic).
+void bitmapToRects(const Bitmap& bits, World& w) {
+    std::map<std::pair<int, int>, int> open;  // run [c0, c1) -> its first row
     auto emitRect = [&w](int c0, int c1, int r0, int r1) {
         // columns [c0, c1), rows [r0, r1); row 0 is the top of the world.
         WorldObject o;
+        o.id = static_cast<int>(w.objects.size()) + 1;
         o.kind = ObjectKind::Rect;
         o.length = (c1 - c0) * kPixel;
         o.width = (r1 - r0) * kPixel;
         o.x = 0.5 * (c0 + c1) * kPixel;
         o.y = 1.0 - 0.5 * (r0 + r1) * kPixel;
-        w.add(o);
+        w.objects.push_back(o);
     };
     for (int r = 0; r <= kRows; ++r) {
         std::vector<std::pair<int, int>> runs;
         if (r < kRows) {
             int c = 0;
             while (c < kColumns) {
-                if (!bit(r, c)) {
+                if (!bits.bit(r, c)) {
                     ++c;
                     continue;
                 }
                 const int c0 = c;
-                while (c < kColumns && bit(r, c)) ++c;
+                while (c < kColumns && bits.bit(r, c)) ++c;
                 runs.emplace_back(c0, c);
             }
         }
-        std::map<std::pair<int, int>, Open> next;
+        std::map<std::pair<int, int>, int> next;
         for (const auto& run : runs) {
             const auto it = open.find(run);
-            next[run] = it != open.end() ? it->second : Open{r};
+            next[run] = it != open.end() ? it->second : r;
         }
-        for (const auto& [run, o] : open) {
+        for (const auto& [run, startRow] : open) {
             if (next.find(run) == next.end())
-                emitRect(run.first, run.second, o.startRow, r);
+                emitRect(run.first, run.second, startRow, r);
         }
         open = std::move(next);
     }
 }
 
+/// Shrinks a marker about its centre (strictly inside the world) until it lies within the
+/// world: KSim lets an object overhang the edge, and a marker only shows where the object was.
+void fitInsideWorld(WorldObject& o) {
+    const Aabb b = OrientedRect(o).bounds();
+    const double halfX = 0.5 * (b.maxX - b.minX), halfY = 0.5 * (b.maxY - b.minY);
+    const double s =
+        std::min({1.0, std::min(o.x, 1.0 - o.x) / halfX, std::min(o.y, 1.0 - o.y) / halfY});
+    o.length *= s;
+    o.width *= s;
+}
+
+/// True when every set pixel is at least `clearance` (m) from the point (x, y).
+bool clearOfPixels(const Bitmap& bits, double x, double y, double clearance) {
+    // Pixel column c spans x in [c p, (c + 1) p), row r spans y in [1 - (r + 1) p, 1 - r p).
+    const int c0 = std::max(0, static_cast<int>(std::floor((x - clearance) / kPixel)));
+    const int c1 = std::min(kColumns - 1, static_cast<int>(std::floor((x + clearance) / kPixel)));
+    const int r0 = std::max(0, static_cast<int>(std::floor((1.0 - y - clearance) / kPixel)));
+    const int r1 =
+        std::min(kRows - 1, static_cast<int>(std::floor((1.0 - y + clearance) / kPixel)));
+    for (int r = r0; r <= r1; ++r) {
+        for (int c = c0; c <= c1; ++c) {
+            if (!bits.bit(r, c))
+                continue;
+            const double dx = std::max({0.0, c * kPixel - x, x - (c + 1) * kPixel});
+            const double dy = std::max({0.0, (1.0 - (r + 1) * kPixel) - y, y - (1.0 - r * kPixel)});
+            if (dx * dx + dy * dy < clearance * clearance)
+                return false;
+        }
+    }
+    return true;
+}
+
 /// The free point nearest the arena's centre on a 10 mm grid with 40 mm clearance to every
-/// obstacle and the border, facing up; the centre itself when none is free.
-Pose freeStartPose(const World& w) {
+/// obstacle pixel and the border, facing up; the centre itself when none is free.
+Pose freeStartPose(const Bitmap& bits) {
     constexpr double kClearance = 0.04;
-    std::vector<OrientedRect> rects;
-    rects.reserve(w.objects.size());
-    for (const WorldObject& o : w.objects) rects.emplace_back(o);
     std::vector<std::pair<double, Vec2>> candidates;
     for (int i = 4; i <= 96; ++i) {
         for (int j = 4; j <= 96; ++j) {
@@ -166,14 +209,7 @@ Pose freeStartPose(const World& w) {
     std::stable_sort(candidates.begin(), candidates.end(),
                      [](const auto& a, const auto& b) { return a.first < b.first; });
     for (const auto& c : candidates) {
-        bool free = true;
-        for (const OrientedRect& r : rects) {
-            if (r.distanceTo(c.second.x, c.second.y) < kClearance) {
-                free = false;
-                break;
-            }
-        }
-        if (free)
+        if (clearOfPixels(bits, c.second.x, c.second.y, kClearance))
             return {c.second.x, c.second.y, 0.5 * kPi};
     }
     return {0.5, 0.5, 0.5 * kPi};
@@ -198,24 +234,21 @@ World importMichelWorld(const QByteArray& data, const QString& source) {
     if (hasObjects != 0 && hasObjects != 1)
         cur.fail(QStringLiteral("obj flag must be 0 or 1"));
 
-    ObjectKind typeKinds[3] = {ObjectKind::Brick, ObjectKind::Cork, ObjectKind::Lamp};
-    for (int t = 0; t < 3; ++t) {
+    // KSim's type codes are fixed (brick 0, lamp 1, cork 2) and it writes the names in that
+    // order. A file naming them in another order was not written by KSim and may mean other
+    // codes (this importer once read the codes from the order), so it is refused.
+    for (const char* expected : kTypeNames) {
         const QByteArray name = cur.readLine("an object type name").toLower();
-        if (name == "brick") {
-            typeKinds[t] = ObjectKind::Brick;
-        } else if (name == "cork") {
-            typeKinds[t] = ObjectKind::Cork;
-        } else if (name == "lamp") {
-            typeKinds[t] = ObjectKind::Lamp;
-        } else {
-            cur.fail(
-                QStringLiteral("unknown object type name \"%1\" (expected brick, cork or lamp)")
-                    .arg(QString::fromLatin1(name)));
+        if (name != expected) {
+            cur.fail(QStringLiteral("expected the object type name \"%1\" (KSim names its types "
+                                    "brick, lamp, cork, in this order), found \"%2\"")
+                         .arg(QLatin1String(expected), QString::fromLatin1(name.left(40))));
         }
         parseInt(cur, cur.readLine("an object type angle"), "object type angle");
     }
 
-    std::vector<quint32> words(static_cast<std::size_t>(kWordColumns * kRows));
+    Bitmap bits;
+    std::vector<quint32>& words = bits.words;
     for (std::size_t i = 0; i < words.size(); ++i) {
         const QByteArray word = cur.readWord("a bitmap word");
         bool ok = false;
@@ -228,7 +261,8 @@ World importMichelWorld(const QByteArray& data, const QString& source) {
         }
         words[i] = static_cast<quint32>(v);
     }
-    bitmapToRects(words, w);
+    bitmapToRects(bits, w);
+    const std::size_t rects = w.objects.size();
 
     bool more = hasObjects == 1;
     if (!more && !cur.atEnd())
@@ -244,8 +278,11 @@ World importMichelWorld(const QByteArray& data, const QString& source) {
                     .arg(QString::fromLatin1(lineText.left(60))));
         }
         const int type = parseInt(cur, f[0].trimmed(), "object type");
-        if (type < 0 || type > 2)
-            cur.fail(QStringLiteral("object type %1 is not 0, 1 or 2").arg(type));
+        if (type < 0 || type > 3) {
+            cur.fail(QStringLiteral("object type %1 is not 0 (brick), 1 (lamp on), 2 (cork) or 3 "
+                                    "(lamp off)")
+                         .arg(type));
+        }
         const double x = parseNumber(cur, f[1].trimmed(), "x (mm)");
         const double y = parseNumber(cur, f[2].trimmed(), "y (mm)");
         const double alphaDeg = parseNumber(cur, f[3].trimmed(), "alpha (degrees)");
@@ -253,29 +290,38 @@ World importMichelWorld(const QByteArray& data, const QString& source) {
         if (next != 0 && next != 1)
             cur.fail(QStringLiteral("hasNext must be 0 or 1"));
         WorldObject o;
-        o.kind = typeKinds[type];
+        o.kind = kTypeKinds[type];
         const ObjectSize s = defaultSize(o.kind);
         o.length = s.length;
         o.width = s.width;
         o.x = x / 1000.0;
         o.y = 1.0 - y / 1000.0;
         o.angle = alphaDeg == 0.0 ? 0.0 : -alphaDeg * kPi / 180.0;
-        o.lampOn = true;
-        const Aabb b = OrientedRect(o).bounds();
-        if (b.minX < -kArenaTolerance || b.minY < -kArenaTolerance ||
-            b.maxX > 1.0 + kArenaTolerance || b.maxY > 1.0 + kArenaTolerance) {
-            cur.fail(QStringLiteral("%1 at (%2, %3) mm extends outside the 1000 x 1000 mm world")
+        o.lampOn = type != kLampOff;
+        o.solid = false;  // obstacles are the bitmap's pixels only
+        if (!(x > 0.0 && x < 1000.0 && y > 0.0 && y < 1000.0)) {
+            cur.fail(QStringLiteral("%1 at (%2, %3) mm is not inside the 1000 x 1000 mm world")
                          .arg(toString(o.kind))
                          .arg(x)
                          .arg(y));
         }
-        w.add(o);
+        fitInsideWorld(o);
+        o.id = static_cast<int>(w.objects.size()) + 1;
+        w.objects.push_back(o);
         more = next == 1;
     }
     if (!cur.atEnd())
         cur.fail(QStringLiteral("unexpected content after the last object (hasNext = 0)"));
 
-    w.robotStart = freeStartPose(w);
+    if (w.objects.size() > static_cast<std::size_t>(kMaxWorldObjects)) {
+        throw InputError(source, QStringLiteral("%1 objects (%2 rectangles of set bitmap pixels, "
+                                                "%3 object lines), more than the limit of %4")
+                                     .arg(w.objects.size())
+                                     .arg(rects)
+                                     .arg(w.objects.size() - rects)
+                                     .arg(kMaxWorldObjects));
+    }
+    w.robotStart = freeStartPose(bits);
     const std::vector<QString> problems = w.validate();
     if (!problems.empty())
         throw InputError(source, problems.front());
