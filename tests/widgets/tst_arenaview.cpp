@@ -1,5 +1,6 @@
-// The arena view draws the robot where the snapshot says, and its world <-> view mapping is one
-// consistent transform (y up in the world, down on screen), also after zooming and panning.
+// The arena view draws the robot where the snapshot says, solid objects filled and markers
+// (non-solid) as outlines only, and its world <-> view mapping is one consistent transform (y up
+// in the world, down on screen), also after zooming and panning.
 #include <QImage>
 #include <QSet>
 #include <QTest>
@@ -46,6 +47,7 @@ class TestArenaView : public QObject {
 private slots:
     void drawsRobotAtItsPose_data();
     void drawsRobotAtItsPose();
+    void drawsMarkersAsOutlines();
     void mappingRoundTrips_data();
     void mappingRoundTrips();
     void worldYPointsUpOnScreen();
@@ -86,6 +88,41 @@ void TestArenaView::drawsRobotAtItsPose() {
     // Away from the robot (5 robot radii), the body colour is not there.
     const QPoint far = view.mapToView(QPointF(x + (x < 0.5 ? 0.14 : -0.14), y)).toPoint();
     QVERIFY(image.pixelColor(far) != ArenaView::robotColor());
+}
+
+void TestArenaView::drawsMarkersAsOutlines() {
+    World w;
+    WorldObject solid;
+    solid.kind = ObjectKind::Rect;
+    solid.x = 0.35;
+    solid.y = 0.35;
+    solid.length = 0.08;
+    solid.width = 0.08;
+    w.add(solid);
+    WorldObject marker = solid;
+    marker.id = 0;
+    marker.x = 0.65;
+    marker.y = 0.65;
+    marker.solid = false;
+    w.add(marker);
+    ArenaView view;
+    view.resize(400, 400);
+    view.setWorld(w);
+    ArenaSnapshot s;
+    s.pose = Pose{0.85, 0.15, 0.0};
+    view.setSnapshot(s);
+    const QImage image = view.grab().toImage();
+    const QColor floor = image.pixelColor(view.mapToView(QPointF(0.65, 0.35)).toPoint());
+    const QColor solidInside = image.pixelColor(view.mapToView(QPointF(0.35, 0.35)).toPoint());
+    const QColor markerInside = image.pixelColor(view.mapToView(QPointF(0.65, 0.65)).toPoint());
+    QVERIFY(solidInside != floor);
+    QCOMPARE(markerInside, floor);
+    // The marker's outline is drawn: pixels along its lower edge differ from the floor.
+    int outline = 0;
+    for (double x = 0.62; x <= 0.68; x += 0.002) {
+        outline += image.pixelColor(view.mapToView(QPointF(x, 0.61)).toPoint()) != floor;
+    }
+    QVERIFY2(outline > 5, qPrintable(QString::number(outline)));
 }
 
 void TestArenaView::mappingRoundTrips_data() {

@@ -16,7 +16,7 @@ namespace arbib {
 namespace {
 
 constexpr double kMarginPx = 12.0;
-constexpr int kTrailPiece = 256;  // points per drawPolyline call of the trail
+constexpr int kTrailPiece = 256;       // points per drawPolyline call of the trail
 constexpr double kMinScale = 20.0;     // px/m: a 1 m arena at least 20 px
 constexpr double kMaxScale = 20000.0;  // px/m: a 55 mm robot ~1100 px
 constexpr double kRayLengthM = 0.05;   // drawn length of an IR ray (display only)
@@ -90,7 +90,7 @@ void ArenaView::setWorld(const World& world) {
         QPolygonF outline;
         for (const auto& [u, v] : {std::pair{-hl, -hw}, {hl, -hw}, {hl, hw}, {-hl, hw}})
             outline << QPointF(o.x + c * u - s * v, o.y + s * u + c * v);
-        obstacles_.push_back({o.id, o.kind, o.lampOn, QPointF(o.x, o.y), outline});
+        obstacles_.push_back({o.id, o.kind, o.lampOn, o.solid, QPointF(o.x, o.y), outline});
     }
     if (fitMode_)
         fitToWindow();
@@ -215,8 +215,15 @@ void ArenaView::paintLampGlow(QPainter& p) const {
 void ArenaView::paintObstacles(QPainter& p) const {
     for (const Obstacle& o : obstacles_) {
         const QColor fill = obstacleColor(o.kind, o.lampOn);
-        p.setPen(cosmeticPen(fill.darker(150), 1.0));
-        p.setBrush(fill);
+        if (o.solid) {
+            p.setPen(cosmeticPen(fill.darker(150), 1.0));
+            p.setBrush(fill);
+        } else {  // a marker: dashed outline, no fill, so the obstacles under it show
+            QPen dashed = cosmeticPen(fill.darker(130), 1.5);
+            dashed.setStyle(Qt::DashLine);
+            p.setPen(dashed);
+            p.setBrush(Qt::NoBrush);
+        }
         p.drawPolygon(o.outline);
         if (o.id == selected_ && selected_ != 0) {
             QPen sel = cosmeticPen(QColor(20, 60, 220), 2.5);

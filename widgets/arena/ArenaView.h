@@ -10,8 +10,9 @@
 namespace arbib {
 
 /// The arena seen from above: obstacles drawn by kind (walls grey, bricks red-brown, lamps
-/// yellow and glowing when on, corks tan), the robot's trail, and the robot itself (a disc with
-/// a heading mark, its 8 IR rays coloured by value, and the IR and light values as labels).
+/// yellow and glowing when on, corks tan; markers, the non-solid objects, as dashed outlines),
+/// the robot's trail, and the robot itself (a disc with a heading mark, its 8 IR rays coloured
+/// by value, and the IR and light values as labels).
 ///
 /// A QWidget with its own paintEvent rather than a QGraphicsView: the scene is a few dozen
 /// shapes, almost all of which change every frame (the robot, its rays and labels, the trail),
@@ -86,6 +87,7 @@ private:
         int id;
         ObjectKind kind;
         bool lampOn;
+        bool solid;
         QPointF centre;
         QPolygonF outline;  ///< corners in the world frame (m)
     };

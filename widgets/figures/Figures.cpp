@@ -189,8 +189,13 @@ void drawWorld(QPainter& p, const World& world, const std::function<QPointF(doub
         p.save();
         p.translate(ctr);
         p.rotate(-o.angle * 180.0 / kPi);  // image y points down
-        p.setPen(QPen(c.darker(140), 1.0));
-        p.setBrush(c);
+        if (o.solid) {
+            p.setPen(QPen(c.darker(140), 1.0));
+            p.setBrush(c);
+        } else {  // a marker: dashed outline only
+            p.setPen(QPen(c.darker(120), 1.2, Qt::DashLine));
+            p.setBrush(Qt::NoBrush);
+        }
         p.drawRect(QRectF(-0.5 * o.length * scale, -0.5 * o.width * scale, o.length * scale,
                           o.width * scale));
         p.restore();
