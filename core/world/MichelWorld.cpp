@@ -253,13 +253,16 @@ World importMichelWorld(const QByteArray& data, const QString& source) {
         const QByteArray word = cur.readWord("a bitmap word");
         bool ok = false;
         const qulonglong v = word.toULongLong(&ok, 16);
-        if (!ok || word.isEmpty() || v > 0xffffffffull) {
+        if (!ok || word.isEmpty()) {
             cur.fail(
-                QStringLiteral("bitmap word %1 of 8000: expected up to 8 hex digits, found \"%2\"")
+                QStringLiteral("bitmap word %1 of 8000: expected up to 16 hex digits, found \"%2\"")
                     .arg(i + 1)
                     .arg(QString::fromLatin1(word.left(20))));
         }
-        words[i] = static_cast<quint32>(v);
+        // A 64-bit build of KSim writes its unsigned long words with 16 digits: its mask
+        // 1 << 31 is a negative int, so bits 32..63 are copies of bit 31. It reads them back
+        // the same way: pixel 31 is set when any bit from 31 up is.
+        words[i] = static_cast<quint32>(v & 0x7fffffffull) | (v >> 31 != 0 ? 0x80000000u : 0u);
     }
     bitmapToRects(bits, w);
     const std::size_t rects = w.objects.size();

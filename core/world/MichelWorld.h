@@ -5,10 +5,12 @@
 //   lines 2-7     for each of the 3 object types its name and an integer default angle
 //                 (ignored). KSim's type codes are fixed and it always writes "brick", "lamp",
 //                 "cork" in this order; other names or another order are refused
-//   bitmap        16 x 500 hexadecimal 32-bit words, each followed by ',' (any whitespace or line
+//   bitmap        16 x 500 hexadecimal words, each followed by ',' (any whitespace or line
 //                 breaks allowed between words), word-column major: the 500 rows of word column
 //                 0 first. Pixel column c (0..511, 2 mm each) is bit (c % 32) of word column
-//                 c / 32 (least significant bit first); row r (0..499) is 2 mm high
+//                 c / 32 (least significant bit first); row r (0..499) is 2 mm high. Words have
+//                 up to 16 digits: 64-bit builds of KSim write bits 32..63 as copies of bit 31,
+//                 and pixel 31 is set when any bit from 31 up is, as KSim reads it
 //   objects       when obj = 1: lines "type,x,y,alpha_deg,hasNext" (mm, degrees), the last with
 //                 hasNext = 0; type 0 brick, 1 lamp on, 2 cork, 3 lamp off. The first may follow
 //                 the last bitmap word on the same line.

@@ -86,10 +86,14 @@ public:
     void addObject(int type, int xMm, int yMm, int alphaDeg) {
         objects_.push_back(QStringLiteral("%1,%2,%3,%4").arg(type).arg(xMm).arg(yMm).arg(alphaDeg));
     }
-    QByteArray bytes() const {
+    /// As a 32-bit build of KSim writes it, or a 64-bit one (bit 31 copied to bits 32..63).
+    QByteArray bytes(bool sixtyFourBit = false) const {
         QByteArray out = objects_.isEmpty() ? "0,0\n" : "1,0\n";
         out += "brick\n0\nlamp\n0\ncork\n0\n";
-        for (quint32 w : words_) out += QByteArray::number(w, 16) + ',';
+        for (quint32 w : words_) {
+            const qulonglong wide = sixtyFourBit && (w >> 31) ? w | 0xffffffff00000000ull : w;
+            out += QByteArray::number(wide, 16) + ',';
+        }
         for (int i = 0; i < objects_.size(); ++i)
             out += objects_[i].toLatin1() + (i + 1 < objects_.size() ? ",1\n" : ",0\n");
         return out;
@@ -126,6 +130,8 @@ private slots:
     void importsSample();
     void objectLineGluedToBitmap();
     void bitOrderAndMerging();
+    void sixtyFourBitWords_data();
+    void sixtyFourBitWords();
     void rectanglesCoverExactlyTheSetPixels_data();
     void rectanglesCoverExactlyTheSetPixels();
     void objectTypes_data();
@@ -226,6 +232,42 @@ void TestMichelWorld::bitOrderAndMerging() {
     QVERIFY(single);
 }
 
+void TestMichelWorld::sixtyFourBitWords_data() {
+    QTest::addColumn<QByteArray>("word");      // word column 0, row 0
+    QTest::addColumn<QVector<int>>("pixels");  // the pixel columns it sets
+    QTest::newRow("32-bit, bit 31") << QByteArray("80000001") << QVector<int>{0, 31};
+    QTest::newRow("64-bit, bit 31") << QByteArray("ffffffff80000000") << QVector<int>{31};
+    QTest::newRow("64-bit, bits 24-31")
+        << QByteArray("ffffffffff000000") << QVector<int>{24, 25, 26, 27, 28, 29, 30, 31};
+    QTest::newRow("64-bit, all") << QByteArray("ffffffffffffffff") << [] {
+        QVector<int> all;
+        for (int c = 0; c < 32; ++c) all.push_back(c);
+        return all;
+    }();
+    // Not written by KSim, but read by it as pixel 31: a mask of 1 << 31 sign-extends.
+    QTest::newRow("bit 32 only") << QByteArray("100000000") << QVector<int>{31};
+    QTest::newRow("bits 0-30") << QByteArray("7fffffff") << [] {
+        QVector<int> low;
+        for (int c = 0; c < 31; ++c) low.push_back(c);
+        return low;
+    }();
+}
+
+void TestMichelWorld::sixtyFourBitWords() {
+    QFETCH(QByteArray, word);
+    QFETCH(QVector<int>, pixels);
+    QByteArray data = makeFile(0, "", "0,0") + word + ",";
+    for (int i = 1; i < 8000; ++i) data += "0,";
+    const World w = importMichelWorld(data, QStringLiteral("wide.world"));
+    QVector<int> got;
+    const ObstacleRaster raster(w);
+    for (int c = 0; c < 40; ++c) {
+        if (raster.pixel(c, 499))
+            got.push_back(c);
+    }
+    QCOMPARE(got, pixels);
+}
+
 void TestMichelWorld::rectanglesCoverExactlyTheSetPixels_data() {
     QTest::addColumn<QString>("pattern");
     QTest::addColumn<int>("expectedRects");  // -1: not known in advance
@@ -269,6 +311,8 @@ void TestMichelWorld::rectanglesCoverExactlyTheSetPixels() {
     for (int r = 0; r < 500; r += 7) f.set(r, 500 + r % 12);  // beyond the world: ignored
     const World w = importMichelWorld(f.bytes(), QStringLiteral("pixels.world"));
     QVERIFY(w.validate().empty());
+    // A 64-bit build of KSim writes the same bitmap with 16-digit words: the same world.
+    QVERIFY(importMichelWorld(f.bytes(true), QStringLiteral("pixels.world")) == w);
 
     // Each set pixel of columns 0..499 is covered by exactly one rectangle, no other pixel is.
     std::vector<int> cover(500 * 500, 0);
@@ -469,7 +513,9 @@ void TestMichelWorld::malformed_data() {
                                          "unexpected end of file, expected a bitmap word");
     QTest::newRow("bad hex") << makeFile(10, "zz,")
                              << QStringLiteral("line 8: bitmap word 11 of 8000");
-    QTest::newRow("word too wide") << makeFile(1, "123456789,") << QStringLiteral("bitmap word 2");
+    QTest::newRow("word too wide")
+        << makeFile(1, "12345678901234567,")
+        << QStringLiteral("bitmap word 2 of 8000: expected up to 16 hex digits");
     QTest::newRow("missing objects")
         << makeFile(8000, "") << QStringLiteral("expected an object line");
     QTest::newRow("chain cut short")
