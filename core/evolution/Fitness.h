@@ -67,9 +67,9 @@ private:
     EvaluationParams params_;
 };
 
-/// A pose whose disc (robot radius + `margin`) is inside the arena and clear of every
-/// obstacle, heading uniform; drawn with `rng`. Falls back to the world's start pose when
-/// 1000 attempts fail.
+/// A pose whose disc (robot radius + `margin`) is inside the arena and clear of every solid
+/// object (markers do not count), heading uniform; drawn with `rng`. Falls back to the world's
+/// start pose when 1000 attempts fail.
 Pose randomClearPose(const World& world, double radius, double margin, Rng& rng);
 
 /// `at`'s position, heading straight away from the nearest arena side.
