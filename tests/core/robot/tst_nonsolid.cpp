@@ -18,6 +18,9 @@ KheperaParams quiet(IrModel ir = IrModel::Michel1996) {
     KheperaParams p;
     p.sensorNoise = false;
     p.motorNoise = false;
+    // Frictionless push-out, so that a robot pressing into a wall ends touching it exactly:
+    // these tests are about what is solid, not about the contact model.
+    p.contact = ContactModel::Slide;
     p.lightOcclusion = true;
     p.irModel = ir;
     return p;

@@ -119,6 +119,9 @@ KheperaParams quiet() {
     KheperaParams p;
     p.sensorNoise = false;
     p.motorNoise = false;
+    // Frictionless push-out, so that a robot pressing into a wall ends touching it exactly:
+    // these tests are about what is solid, not about the contact model.
+    p.contact = ContactModel::Slide;
     return p;
 }
 
