@@ -77,10 +77,13 @@ figure2 = network(
 
 # Figure 6: wall-following with a light-seeking bias.
 #  1. 2 (IR, inverse, front) -> 3 -> left forward.
-#  2. 9 (IR, front) -> 4 -> left reverse: turn left at a wall ahead.
-#  3. 6 (IR, right side) -> 1 -> right forward, and 12 (light, left) -> right forward: light on
-#     the left adds to the right forward drive, so the robot arcs towards the lamp.
-# Here the wall alone drives the right forward motor at most 25 spikes/s (neuron 1, refractory
+#  2. 9 (IR, front) -> 4 -> 1 -> left reverse: turn left at a wall ahead.
+#  3. 6 (IR, right side) -> right forward, and 12 (light, left) -> right forward: the text has
+#     both sensory neurons presynaptic to the same motor neuron ("a light sensory neuron
+#     presynaptic to a motor neuron (which is also postsynaptic to a distance sensory neuron)";
+#     "the motor is now excited by sensory neurons 6 and 12"), so both synapse onto it directly.
+#     Interneuron 1, the seventh neuron, relays the turn reflex.
+# Here the wall alone drives the right forward motor at most 25 spikes/s (neuron 6, refractory
 # 30 ms) and the left forward at most 33 (neuron 3, refractory 20 ms), so along a wall the robot
 # presses gently towards it; the light adds spikes to the right forward motor, which then
 # outweighs the left and turns the robot towards the lamp.
@@ -89,12 +92,12 @@ figure6 = network(
      neuron(3, "inter", "", refractory_ms=20.0),
      sensory(9, "ir", 2, "direct", "front", **FRONT_REFLEX),
      neuron(4, "inter", ""),
-     sensory(6, "ir", 5, "direct", "right side", **SIDE_WALL),
-     neuron(1, "inter", "", refractory_ms=30.0),
+     neuron(1, "inter", ""),
+     sensory(6, "ir", 5, "direct", "right side", refractory_ms=30.0, **SIDE_WALL),
      sensory(12, "light", 0, "direct", "left light", sensor_gain_mv=90.0)] + motors(),
     [(2, 3, RELAY_MV, 1), (3, LF, RELAY_MV, 1),
-     (9, 4, RELAY_MV, 1), (4, LR, RELAY_MV, 1),
-     (6, 1, RELAY_MV, 1), (1, RF, RELAY_MV, 1),
+     (9, 4, RELAY_MV, 1), (4, 1, RELAY_MV, 1), (1, LR, RELAY_MV, 1),
+     (6, RF, RELAY_MV, 1),
      (12, RF, RELAY_MV, 1)],
     gain=2.0)
 

@@ -137,6 +137,8 @@ private slots:
         // 10019 steps (arbib run's default), seed 1. Hashes of the rows of `arbib run --trace
         // --spikes` recorded before the optimisations (docs/performance.md says how), under
         // the frictionless `slide` contacts of that time, which must still reproduce them.
+        // figure6-v1.json is examples/networks/figure6.json as it was then (the example now
+        // routes neuron 6 straight to the motor, as the paper's text has it).
         QTest::newRow("figure2 arena michel")
             << examplePath(QStringLiteral("figure2.json")) << QStringLiteral("arena") << false
             << true
@@ -144,18 +146,18 @@ private slots:
             << QByteArray("065573c54dbe12be6aec27135e1b69e710b9158671f91ec696b9f925c275a0d8")
             << QStringLiteral("slide");
         QTest::newRow("figure6 lamps michel")
-            << examplePath(QStringLiteral("figure6.json")) << QStringLiteral("lamps") << false
+            << dataPath(QStringLiteral("figure6-v1.json")) << QStringLiteral("lamps") << false
             << true
             << QByteArray("d209b9e7ef74a7525197fb3781548e6aeac3ae53215e11db778435e110780b47")
             << QByteArray("c66378e4753c1d50c9338a34d2bb8d666aab69aafcecfaaf89fb2fe9d4bfe34e")
             << QStringLiteral("slide");
         QTest::newRow("figure6 lamps no noise")
-            << examplePath(QStringLiteral("figure6.json")) << QStringLiteral("lamps") << false
+            << dataPath(QStringLiteral("figure6-v1.json")) << QStringLiteral("lamps") << false
             << false
             << QByteArray("577d29fa0823db8e4eaba051f235bf16ddc57f497092c91c16b36d76838aa41a")
             << QByteArray() << QStringLiteral("slide");
         QTest::newRow("figure6 lamps kheperaII")
-            << examplePath(QStringLiteral("figure6.json")) << QStringLiteral("lamps") << true
+            << dataPath(QStringLiteral("figure6-v1.json")) << QStringLiteral("lamps") << true
             << true
             << QByteArray("5e9f03c33102294ee6284b5f8ba9215fede6501c06007b945c669a56e70068c3")
             << QByteArray() << QStringLiteral("slide");
@@ -204,8 +206,8 @@ private slots:
         QTest::newRow("figure6 lamps michel ksim")
             << examplePath(QStringLiteral("figure6.json")) << QStringLiteral("lamps") << false
             << true
-            << QByteArray("23c5fe4700b8b21ecb0c7a8f2b82fd7d701b8a36be524faac7b3d0a0fec53407")
-            << QByteArray("7c12021da4d519c3b34d5045b8f36da3ec6f4f06f223ea0c094da81cced6031c")
+            << QByteArray("daadd0a543484f3409d1d30f5fe75cefc495323e961686e5ba51f0361685ba88")
+            << QByteArray("e338ab37ccab5f3a9168ec7f8effda01e7333f537b32c082660dbbc7567558fe")
             << QStringLiteral("ksim");
         QTest::newRow("bench10 obstacles50 no noise ksim")
             << dataPath(QStringLiteral("bench10.json")) << QStringLiteral("cluttered50.json")
