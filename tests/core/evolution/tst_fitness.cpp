@@ -6,6 +6,7 @@
 
 #include "evolution/Fitness.h"
 #include "evolution/GenomeOperators.h"
+#include "network/NetworkJson.h"
 #include "world/BuiltinWorlds.h"
 #include "world/RectGeometry.h"
 
@@ -17,6 +18,7 @@ private slots:
     void handMadeAccumulator();
     void emptyAccumulatorIsZero();
     void defaultCoefficientsFavourAWallAlongside();
+    void contactSlidingLosesToDistanceKeeping();
     void handMadeNetworkMatchesHandComputation();
     void trialsAreAveraged();
     void randomStartPosesAreClear();
@@ -93,6 +95,33 @@ void TestFitness::defaultCoefficientsFavourAWallAlongside() {
     QVERIFY(open > spinning);
     // Symmetric: a wall on the left is worth as much as one on the right.
     QVERIFY(std::abs(oneStep({{0, 1000.0}, {1, 200.0}}, drive) - following) < 1e-12);
+}
+
+void TestFitness::contactSlidingLosesToDistanceKeeping() {
+    // Two networks that both follow the east wall of `arena` from its start pose: the paper's
+    // Figure 2 as reconstructed (it presses against the wall, bumping in ~44 % of its steps
+    // under KSim contacts) and an evolved follower that keeps ~2 cm off it (no contact). The
+    // default evaluation must prefer the second, by a margin the contact term widens.
+    const World world = builtinWorld(QStringLiteral("arena"));
+    const Network scraper =
+        readNetworkFile(QStringLiteral(ARBIB_SOURCE_DIR "/tests/data/fitness/scraper.json"));
+    const Network keeper =
+        readNetworkFile(QStringLiteral(ARBIB_SOURCE_DIR "/tests/data/fitness/keeper.json"));
+    const EvaluationParams e;
+    QCOMPARE(e.contact, ContactModel::KSim);
+    const std::vector<Pose> starts{world.robotStart};
+    double scraperScore = 0.0, keeperScore = 0.0, scraperNoContactTerm = 0.0;
+    for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+        scraperScore += evaluateNetwork(world, scraper, e, starts, seed);
+        keeperScore += evaluateNetwork(world, keeper, e, starts, seed);
+        EvaluationParams free = e;
+        free.contactCoefficient = 0.0;
+        scraperNoContactTerm += evaluateNetwork(world, scraper, free, starts, seed);
+    }
+    qInfo("mean a_j over 5 seeds: keeper %.3f, scraper %.3f (%.3f without the contact term)",
+          keeperScore / 5, scraperScore / 5, scraperNoContactTerm / 5);
+    QVERIFY(keeperScore > scraperScore + 5.0);  // summed over the 5 seeds
+    QVERIFY(scraperScore < scraperNoContactTerm - 5.0);
 }
 
 void TestFitness::handMadeNetworkMatchesHandComputation() {
