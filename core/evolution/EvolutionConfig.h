@@ -46,8 +46,10 @@ struct OperatorParams {
     int maxNeurons = 40;
     int maxSynapses = 120;
     /// Relative probabilities with which mutation and initialisation pick each function,
-    /// indexed by GenomeOperator.
-    std::array<double, kGenomeOperatorCount> weights{0.5, 4.0, 1.0, 2.0, 2.0, 1.0, 1.0, 1.0, 1.0};
+    /// indexed by GenomeOperator. delete_neuron 9 outweighs the 6.5 of the neuron-creating
+    /// functions, so that genome size is bounded by selection, not by maxNeurons
+    /// (docs/evolution.md, "Genome size").
+    std::array<double, kGenomeOperatorCount> weights{0.5, 9.0, 1.0, 2.0, 2.0, 1.0, 1.0, 1.0, 1.0};
 
     bool operator==(const OperatorParams& o) const;
 };
@@ -63,13 +65,13 @@ enum class StartPoses {
 QString toString(StartPoses s);
 
 /// Default k_c: the cost of one control step in contact with an obstacle (docs/evolution.md).
-constexpr double kDefaultContactCoefficient = -5.0;
+constexpr double kDefaultContactCoefficient = -10.0;
 
 /// The evaluation of section 2.3.
 struct EvaluationParams {
-    /// T, control steps per trial (30 ms each: 60 s, long enough to meet two corners of
+    /// T, control steps per trial (30 ms each: 90 s, long enough to meet three corners of
     /// `arena` from its start pose, so that a network must handle walls, not only one wall).
-    int steps = 2000;
+    int steps = 3000;
     int trials = 1;  ///< a_j is the mean of a over the trials
     /// From the world's start pose, as the paper's runs start (Figure 7: lower right, facing up).
     StartPoses startPoses = StartPoses::WorldDefault;

@@ -22,9 +22,9 @@
 #include "evolution/EvolutionController.h"
 #include "evolution/EvolutionPanel.h"
 #include "mainwindow/MainWindow.h"
-#include "network/NetworkDocument.h"
 #include "network/DiagramItems.h"
 #include "network/DiagramScene.h"
+#include "network/NetworkDocument.h"
 #include "network/NetworkEditor.h"
 #include "plots/LivePlots.h"
 #include "robot/RobotPanel.h"
@@ -100,6 +100,7 @@ private slots:
     void defaultLayoutNeedsNoHorizontalScrolling();
     void plotsRefreshLessOftenWhileEvolving();
     void diagramFlashesOnlyForTheEditedNetwork();
+    void contactModelMenuSwitchesTheSimulation();
 };
 
 namespace {
@@ -125,6 +126,22 @@ void addBrick(MainWindow& w) {
 }
 
 }  // namespace
+
+void TestMainWindow::contactModelMenuSwitchesTheSimulation() {
+    MainWindow w(builtinWorld(QStringLiteral("arena")), avoider());
+    QCOMPARE(w.runner().contactModel(), ContactModel::KSim);  // the documented default
+    auto* ksim = w.findChild<QAction*>(QStringLiteral("contact-ksim"));
+    auto* friction = w.findChild<QAction*>(QStringLiteral("contact-friction"));
+    QVERIFY(ksim && friction);
+    QVERIFY(ksim->isChecked());
+    w.runner().stepOnce();
+    const Pose before = w.runner().snapshot().pose;
+    friction->trigger();
+    QCOMPARE(w.runner().contactModel(), ContactModel::Friction);
+    QVERIFY(friction->isChecked() && !ksim->isChecked());
+    QCOMPARE(w.runner().snapshot().pose.x, before.x);  // the robot stays where it was
+    QCOMPARE(w.runner().snapshot().pose.y, before.y);
+}
 
 void TestMainWindow::asksBeforeDiscardingAnUnsavedNetwork() {
     MainWindow w(builtinWorld(QStringLiteral("arena")), avoider());

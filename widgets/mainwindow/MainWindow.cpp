@@ -148,8 +148,7 @@ MainWindow::MainWindow(const World& world, const Network& network, QWidget* pare
             });
     readoutTimer_.setSingleShot(true);
     readoutTimer_.setInterval(kBusyReadoutIntervalMs);
-    connect(&readoutTimer_, &QTimer::timeout, this,
-            [this] { showReadouts(pendingReadouts_); });
+    connect(&readoutTimer_, &QTimer::timeout, this, [this] { showReadouts(pendingReadouts_); });
     watchTimer_.setInterval(kWatchIntervalMs);
     connect(&watchTimer_, &QTimer::timeout, this, &MainWindow::applyPendingBest);
     connect(evolution_, &EvolutionPanel::loadIntoEditor, this, &MainWindow::loadIntoEditor);
@@ -301,6 +300,24 @@ void MainWindow::createActions() {
     sim->addAction(stepAction_);
     sim->addAction(resetAction_);
     sim->addAction(stopAction_);
+    sim->addSeparator();
+    QMenu* contact = sim->addMenu(tr("&Contact Model"));
+    contact->setObjectName(QStringLiteral("contactMenu"));
+    auto* contactGroup = new QActionGroup(this);
+    const std::pair<ContactModel, QString> models[] = {
+        {ContactModel::KSim, tr("&KSim (front hit stops, side hit pushes back)")},
+        {ContactModel::Friction, tr("&Friction (Coulomb)")},
+        {ContactModel::Slide, tr("&Slide (frictionless, earlier releases)")},
+    };
+    for (const auto& [model, label] : models) {
+        QAction* a = contact->addAction(label);
+        a->setCheckable(true);
+        a->setChecked(model == runner_->contactModel());
+        a->setObjectName(QStringLiteral("contact-%1").arg(QLatin1String(toString(model))));
+        contactGroup->addAction(a);
+        const ContactModel m = model;
+        connect(a, &QAction::triggered, this, [this, m] { runner_->setContactModel(m); });
+    }
 
     QMenu* robot = menuBar()->addMenu(tr("&Robot"));
     robot->setObjectName(QStringLiteral("robotMenu"));

@@ -68,7 +68,8 @@ void SimulationRunner::setRunning(bool running) {
 
 void SimulationRunner::setSpeed(double factor) {
     speed_ = factor > 0.0 ? factor : kAsFastAsPossible;
-    sampleEvery_ = speed_ > 0.0 ? std::max(1, static_cast<int>(std::lround(speed_))) : kFastSampleEvery;
+    sampleEvery_ =
+        speed_ > 0.0 ? std::max(1, static_cast<int>(std::lround(speed_))) : kFastSampleEvery;
     timer_.setInterval(speed_ > 0.0 ? kRealTimeIntervalMs : 0);
     restartClock();
 }
@@ -106,6 +107,19 @@ void SimulationRunner::editWorld(const World& world) {
 void SimulationRunner::setPose(const Pose& pose) {
     sim_->setPose(pose);
     trail_.append(QPointF(pose.x, pose.y));
+    publish();
+}
+
+void SimulationRunner::setContactModel(ContactModel model) {
+    if (model == sim_->params().robot.contact)
+        return;
+    SimulationParams params = sim_->params();
+    params.robot.contact = model;
+    const Pose pose = sim_->robot().pose();
+    auto next = std::make_unique<Simulation>(sim_->world(), sim_->network(), params);
+    next->setPose(pose);
+    sim_ = std::move(next);
+    restartActivity();
     publish();
 }
 

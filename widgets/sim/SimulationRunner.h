@@ -23,6 +23,8 @@ namespace arbib {
 class SimulationRunner : public QObject {
     Q_OBJECT
 public:
+    /// The contact model the simulated robot uses now.
+    ContactModel contactModel() const { return sim_->params().robot.contact; }
     /// Speed factor meaning "as fast as possible".
     static constexpr double kAsFastAsPossible = 0.0;
 
@@ -53,6 +55,9 @@ public slots:
     void editWorld(const World& world);
     /// Puts the robot at `pose` (world frame); the run goes on from there.
     void setPose(const arbib::Pose& pose);
+    /// Switches the contact model (docs/robot-model.md); the robot keeps its pose and the
+    /// run goes on under the new model.
+    void setContactModel(arbib::ContactModel model);
 
 signals:
     void snapshotReady(const arbib::ArenaSnapshot& snapshot);
