@@ -1,5 +1,15 @@
 target_sources(arbib-core PRIVATE
+  AmbientLightSensor.cpp AmbientLightSensor.h
+  BodyContacts.cpp BodyContacts.h
   BoxScale.h
+  FrictionContact.cpp FrictionContact.h
+  KSimContact.cpp KSimContact.h
   Khepera.cpp Khepera.h
+  KheperaIIIrSensor.cpp KheperaIIIrSensor.h
+  KheperaParams.cpp KheperaParams.h
+  KheperaWorldModel.cpp KheperaWorldModel.h
+  MichelIrSensor.cpp MichelIrSensor.h
   ObstacleRaster.cpp ObstacleRaster.h
+  RobotFrame.h
+  SensorPose.h
 )

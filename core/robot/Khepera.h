@@ -6,9 +6,15 @@
 // resolved with Box2D's collision routines so the body never overlaps an obstacle.
 // SI units throughout (m, s, rad); the Box2D scale conversion lives in one place (BoxScale.h).
 // All randomness comes from the Rng passed in, so one seeded generator drives a whole run.
+// The models live in files of their own (docs/robot-model.md, "Code"); this class combines
+// them, as Enki's robots combine ready-made sensor objects.
 #include <array>
 #include <memory>
 
+#include "robot/AmbientLightSensor.h"
+#include "robot/KheperaIIIrSensor.h"
+#include "robot/KheperaParams.h"
+#include "robot/SensorPose.h"
 #include "types/Pose.h"
 #include "types/SensorFrame.h"
 #include "types/WheelSpeeds.h"
@@ -17,73 +23,11 @@
 
 namespace arbib {
 
-enum class IrModel { Michel1996, KheperaII };
-
-/// What happens when a move would make the body overlap an obstacle (docs/robot-model.md,
-/// "Contacts"). Each is resolved once per move(), i.e. once per control step.
-enum class ContactModel {
-    /// Michel's KSim 2.0 rule (the paper's simulator): a hit within +-22.5 deg of the heading
-    /// or of its reverse (front or back) cancels the whole step, position and heading; any
-    /// other hit (side) discards the step's translation, pushes the body `ksimPushBack` away
-    /// from the obstacle along the contact normal and keeps the step's new heading. The robot
-    /// neither slides nor turns on a front hit and creeps on a side hit.
-    KSim,
-    /// Coulomb friction between body and obstacle: the part of each substep's displacement
-    /// into the obstacle is stopped and the part along it is reduced by `frictionCoefficient`
-    /// times the part stopped (the impulse a rigid contact solver applies with restitution 0).
-    Friction,
-    /// Frictionless push-out along the contact normal: an oblique robot glides along a wall at
-    /// the tangential part of its speed. Kept for comparison with the earlier results.
-    Slide,
-};
-/// "ksim", "friction", "slide".
-const char* toString(ContactModel m);
-/// Inverse of toString(); false (and `out` untouched) for an unknown name.
-bool contactModelFromString(const char* name, ContactModel& out);
-
-struct KheperaParams {
-    double radius = 0.0275;    ///< body radius (m), 55 mm diameter
-    double wheelBase = 0.053;  ///< distance between the wheels (m), real robot
-    IrModel irModel = IrModel::Michel1996;
-    bool sensorNoise = true;  ///< Michel's IR x U[0.9,1.1) and light x U[0.95,1.05) factors
-    bool motorNoise = true;   ///< translation x U[0.9,1.1), rotation x U[0.95,1.05)
-    double translationNoise = 0.10;
-    double rotationNoise = 0.05;
-    bool lightOcclusion = true;  ///< obstacles between a lamp and a sensor block its light
-    ContactModel contact = ContactModel::KSim;
-    /// KSim side hit: distance (m) the body is pushed away from the obstacle (KSim: 1 mm).
-    double ksimPushBack = 0.001;
-    /// KSim front/back sector: a hit whose direction is within this angle (rad) of the heading
-    /// or of its reverse cancels the step (KSim's octant: 22.5 deg either side).
-    double ksimFrontHalfAngle = 0.39269908169872414;
-    /// Friction: Coulomb coefficient between the body's shell and an obstacle.
-    double frictionCoefficient = 0.5;
-    /// Michel IR noise order. false (default): S x U[0.90, 1.10) then clipped to 1023, so a
-    /// saturated sensor reads 920..1023. true: KSim's order, a sum above 1022 reads exactly
-    /// 1023 and only unsaturated sums get the noise factor (ksim-fidelity.md, section 2).
-    bool ksimSaturation = false;
-};
-
-/// Pose of sensor i in the robot frame (x forward, y left; metres) and its axis (rad).
-struct SensorPose {
-    double x, y, heading;
-};
-SensorPose sensorPose(int index);
-
-/// The Khepera II proximity calibration (khepera.md), piecewise linear in distance: 1023 at
-/// <= 8 mm, 1000 @ 10, 450 @ 20, 275 @ 30, 190 @ 40, 150 @ 50, 125 @ 60, 100 @ 80, 80 @ 100 mm,
-/// then linear to 0 at 150 mm and 0 beyond. `distance` in metres.
-double kheperaIIProximity(double distance);
-
-/// Largest distance (m) at which the Khepera II IR model sees anything.
-constexpr double kKheperaIIRange = 0.150;
-/// Lamps farther than this (m, sensor to lamp centre) do not affect the Michel light model.
-constexpr double kLightRange = 0.250;
-
 /// The world as the simulated robot sees it: the obstacle raster of the Michel IR model with
-/// its clearance map, the exact rectangles, the Box2D shapes and the broad-phase grid. Building
-/// one costs about a millisecond for a 1 m arena; it is immutable afterwards, so one model can
-/// be shared by any number of KheperaSim in any number of threads (docs/performance.md).
+/// its clearance map, the exact rectangles, the Box2D shapes and the broad-phase grid
+/// (KheperaWorldModel.h). Building one costs about a millisecond for a 1 m arena; it is
+/// immutable afterwards, so one model can be shared by any number of KheperaSim in any number
+/// of threads (docs/performance.md).
 class KheperaWorldModel;
 /// Builds the model of `world` (a copy of the world is kept inside).
 std::shared_ptr<const KheperaWorldModel> compileKheperaWorld(const World& world);

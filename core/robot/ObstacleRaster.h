@@ -10,7 +10,7 @@
 // pixels to the nearest pixel that reads as obstacle (set pixels, and the pixels just outside
 // the raster when the border is solid), saturated at kMaxClearance. Any point of a pixel whose
 // clearance is D is at least (D - 1) pixel sizes (Euclidean) from every obstacle pixel, which
-// lets a sensor skip sample points that cannot be in an obstacle (Khepera.cpp).
+// lets a sensor skip sample points that cannot be in an obstacle (MichelIrSensor.cpp).
 #include <cstdint>
 #include <vector>
 
