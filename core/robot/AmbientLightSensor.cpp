@@ -43,10 +43,9 @@ bool occluded(const KheperaWorldModel& w, const KheperaWorldModel::LitLamp& lamp
     return false;
 }
 
-}  // namespace
-
-double AmbientLightSensor::lightAt(const KheperaWorldModel& w, bool occlusion, double sx, double sy,
-                                   double heading) {
+/// AmbientLightSensor::lightAt(), inline so that read() loops over the sensors without a call.
+inline double lightAtInline(const KheperaWorldModel& w, bool occlusion, double sx, double sy,
+                            double heading) {
     double value = kLightDark;
     for (const KheperaWorldModel::LitLamp& lamp : w.litLamps) {
         const Vec2 lc = lamp.centre;
@@ -69,6 +68,13 @@ double AmbientLightSensor::lightAt(const KheperaWorldModel& w, bool occlusion, d
     return std::max(value, kLightFloor);
 }
 
+}  // namespace
+
+double AmbientLightSensor::lightAt(const KheperaWorldModel& w, bool occlusion, double sx, double sy,
+                                   double heading) {
+    return lightAtInline(w, occlusion, sx, sy, heading);
+}
+
 void AmbientLightSensor::read(const KheperaWorldModel& w, const Pose& pose, double c, double s,
                               const KheperaParams& p, Rng& rng,
                               std::array<double, kSensorCount>& light) {
@@ -77,8 +83,8 @@ void AmbientLightSensor::read(const KheperaWorldModel& w, const Pose& pose, doub
         double value = kLightDark;  // = lightAt() without lit lamps
         if (!dark) {
             const SensorPose& sp = kSensorPoses[i];
-            value = lightAt(w, p.lightOcclusion, rotatedX(pose.x, c, s, sp.x, sp.y),
-                            rotatedY(pose.y, c, s, sp.x, sp.y), pose.theta + sp.heading);
+            value = lightAtInline(w, p.lightOcclusion, rotatedX(pose.x, c, s, sp.x, sp.y),
+                                  rotatedY(pose.y, c, s, sp.x, sp.y), pose.theta + sp.heading);
         }
         if (p.sensorNoise)
             value *= rng.uniform(0.95, 1.05);
