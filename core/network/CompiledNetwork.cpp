@@ -139,8 +139,8 @@ __attribute__((target("avx"))) int updateAvx(const UpdatePass& pass) {
 }
 #endif
 
-#if !defined(__SSE2__)
-int updatePlain(const UpdatePass& p) {
+/// The update one neuron at a time, for processors without SSE2 (and for tests on all).
+int updateScalar(const UpdatePass& p) {
     int count = 0;
     for (std::size_t i = 0; i < p.stride; ++i) {
         const double next = p.vInf[i] + (p.v[i] - p.vInf[i]) * p.decay[i] + p.pending[i];
@@ -156,25 +156,60 @@ int updatePlain(const UpdatePass& p) {
     }
     return count;
 }
-#endif
 
-using UpdateFunction = int (*)(const UpdatePass&);
-
-/// The widest update this processor runs; all give the same bits.
-UpdateFunction chooseUpdate() {
+/// The update of `path` (never Auto; setUpdatePath() checked that it is available).
+int runUpdate(CompiledNetwork::UpdatePath path, const UpdatePass& pass) {
+    switch (path) {
 #if defined(ARBIB_HAVE_AVX_PATH)
-    __builtin_cpu_init();
-    if (__builtin_cpu_supports("avx"))
-        return updateAvx;
+        case CompiledNetwork::UpdatePath::Avx:
+            return updateAvx(pass);
 #endif
 #if defined(__SSE2__)
-    return updateSse2;
-#else
-    return updatePlain;
+        case CompiledNetwork::UpdatePath::Sse2:
+            return updateSse2(pass);
 #endif
+        default:
+            return updateScalar(pass);
+    }
 }
 
 }  // namespace
+
+bool CompiledNetwork::updatePathAvailable(UpdatePath path) {
+    switch (path) {
+        case UpdatePath::Auto:
+        case UpdatePath::Scalar:
+            return true;
+        case UpdatePath::Sse2:
+#if defined(__SSE2__)
+            return true;
+#else
+            return false;
+#endif
+        case UpdatePath::Avx:
+#if defined(ARBIB_HAVE_AVX_PATH)
+            __builtin_cpu_init();
+            return __builtin_cpu_supports("avx");
+#else
+            return false;
+#endif
+    }
+    return false;
+}
+
+CompiledNetwork::UpdatePath CompiledNetwork::widestUpdatePath() {
+    static const UpdatePath widest = updatePathAvailable(UpdatePath::Avx)    ? UpdatePath::Avx
+                                     : updatePathAvailable(UpdatePath::Sse2) ? UpdatePath::Sse2
+                                                                             : UpdatePath::Scalar;
+    return widest;
+}
+
+bool CompiledNetwork::setUpdatePath(UpdatePath path) {
+    if (!updatePathAvailable(path))
+        return false;
+    path_ = path == UpdatePath::Auto ? widestUpdatePath() : path;
+    return true;
+}
 
 CompiledNetwork::CompiledNetwork(const Network& net, double stepMs) : stepMs_(stepMs) {
     const auto& neurons = net.neurons();
@@ -303,8 +338,7 @@ void CompiledNetwork::step() {
     const int slot = slot_;
     const std::size_t stride = stride_;
 
-    // 1. Every neuron's update (see chooseUpdate()).
-    static const UpdateFunction update = chooseUpdate();
+    // 1. Every neuron's update (the path of setUpdatePath()).
     const UpdatePass pass{stride,
                           v_.data(),
                           refractory_.data(),
@@ -315,7 +349,7 @@ void CompiledNetwork::step() {
                           resetMv_.data(),
                           refractorySteps_.data(),
                           fired_.data()};
-    const int firedCount = update(pass);
+    const int firedCount = runUpdate(path_, pass);
 
     // 2. Propagation of this step's spikes, by presynaptic index then synapse order (the
     // summation order of every target slot). A spike lands in slots n + d, 1 <= d < ringSize_,

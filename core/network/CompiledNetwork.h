@@ -17,6 +17,15 @@ namespace arbib {
 
 class CompiledNetwork {
 public:
+    /// The implementations of the neuron update (step(), part 1) that a build may contain. All
+    /// give the same bits; Auto picks the widest one this processor runs (Avx, else Sse2, else
+    /// Scalar). The others exist so that tests can run every path a build contains, not only
+    /// the one the test machine would pick.
+    enum class UpdatePath { Auto, Scalar, Sse2, Avx };
+
+    /// Whether this build contains `path` and this processor can run it (Auto: always).
+    static bool updatePathAvailable(UpdatePath path);
+
     CompiledNetwork() = default;
     /// Compiles `net` for integration step `stepMs` (ms, > 0). Synapse-on-synapse connections
     /// are ignored. Precomputes the exponential decay factors and refractory step counts. `net`
@@ -49,6 +58,12 @@ public:
     const std::array<int, 4>& motorSpikes() const { return motorSpikes_; }
     std::int64_t stepCount() const { return steps_; }
     double stepMs() const { return stepMs_; }
+
+    /// Makes this network's step() use `path` (Auto: the widest available, the default).
+    /// Returns false, and changes nothing, when the path is not available.
+    bool setUpdatePath(UpdatePath path);
+    /// The path step() uses, never Auto.
+    UpdatePath updatePath() const { return path_; }
 
 private:
     /// A sensory neuron's read-out: which reading of the frame drives which neuron.
@@ -91,6 +106,9 @@ private:
     std::array<int, 4> motorSpikes_{};
     std::int64_t steps_ = 0;
     double stepMs_ = 1.0;
+    UpdatePath path_ = widestUpdatePath();
+
+    static UpdatePath widestUpdatePath();
 };
 
 }  // namespace arbib

@@ -1,6 +1,9 @@
 // CompiledNetwork against the readable ObjectModelEvaluator on random networks and random,
-// changing sensor input: both must give the same spikes and bit-identical potentials.
+// changing sensor input: both must give the same spikes and bit-identical potentials, through
+// every neuron-update path the build contains (scalar, SSE2, AVX), not only the one this
+// processor would pick.
 #include <QtTest>
+#include <map>
 
 #include "network/CompiledNetwork.h"
 #include "network/ObjectModelEvaluator.h"
@@ -8,11 +11,33 @@
 
 using namespace arbib;
 
+Q_DECLARE_METATYPE(arbib::CompiledNetwork::UpdatePath)
+
 namespace {
 
+using UpdatePath = CompiledNetwork::UpdatePath;
+
+/// The paths a build may contain, with the row names of the tests.
+const std::pair<UpdatePath, const char*> kPaths[] = {
+    {UpdatePath::Scalar, "scalar"}, {UpdatePath::Sse2, "sse2"}, {UpdatePath::Avx, "avx"}};
+
+/// Random seeds per update path in matchesObjectModel.
+constexpr int kSeeds = 200;
+
+/// A synapse delay in neuron steps: mostly short (1..5, what evolution makes), often up to 60
+/// (rings of many slots), sometimes up to kMaxDelaySteps (a ring longer than the run).
+int randomDelay(Rng& rng) {
+    const double u = rng.uniform01();
+    if (u < 0.6)
+        return rng.uniformInt(1, 5);
+    if (u < 0.95)
+        return rng.uniformInt(6, 60);
+    return rng.uniformInt(61, kMaxDelaySteps);
+}
+
 /// A random valid network: 1-40 neurons of random kinds and parameters, random synapses
-/// (weights -30..30 mV, delays 1..5), some synapse-on-synapse connections (which both evaluators
-/// ignore), and ids with gaps so that ids and dense indices differ.
+/// (weights -30..30 mV, delays of randomDelay()), some synapse-on-synapse connections (which
+/// both evaluators ignore), and ids with gaps so that ids and dense indices differ.
 Network randomNetwork(Rng& rng) {
     Network net;
     net.setNextIds(rng.uniformInt(1, 50), rng.uniformInt(1, 50));
@@ -42,7 +67,7 @@ Network randomNetwork(Rng& rng) {
         Synapse s;
         s.pre = ids[size_t(rng.uniformInt(0, neurons - 1))];
         s.weightMv = rng.uniform(-30.0, 30.0);
-        s.delaySteps = rng.uniformInt(1, 5);
+        s.delaySteps = randomDelay(rng);
         if (!synapseIds.empty() && rng.bernoulli(0.05)) {
             s.postSynapse = synapseIds[size_t(rng.uniformInt(0, int(synapseIds.size()) - 1))];
         } else {
@@ -69,6 +94,7 @@ class TestCompiledNetwork : public QObject {
 
 private slots:
     void cleanupTestCase();
+    void everyUpdatePathOfTheBuildRuns();
     void matchesObjectModel_data();
     void matchesObjectModel();
     void resetRestartsIdentically();
@@ -76,20 +102,53 @@ private slots:
     void emptyNetworkSteps();
 
 private:
-    long long totalSpikes_ = 0;
-    int rowsRun_ = 0;
+    std::map<UpdatePath, long long> totalSpikes_;
+    std::map<UpdatePath, long long> longDelaySynapses_;
+    std::map<UpdatePath, int> rowsRun_;
 };
 
+void TestCompiledNetwork::everyUpdatePathOfTheBuildRuns() {
+    QVERIFY(CompiledNetwork::updatePathAvailable(UpdatePath::Scalar));
+#if defined(__SSE2__)
+    QVERIFY(CompiledNetwork::updatePathAvailable(UpdatePath::Sse2));
+#endif
+    // Auto is the widest available path, and an unavailable one is refused without a change.
+    CompiledNetwork net(Network{}, 10.0);
+    const UpdatePath widest =
+        CompiledNetwork::updatePathAvailable(UpdatePath::Avx)    ? UpdatePath::Avx
+        : CompiledNetwork::updatePathAvailable(UpdatePath::Sse2) ? UpdatePath::Sse2
+                                                                 : UpdatePath::Scalar;
+    QCOMPARE(net.updatePath(), widest);
+    QVERIFY(net.setUpdatePath(UpdatePath::Scalar));
+    QCOMPARE(net.updatePath(), UpdatePath::Scalar);
+    for (const auto& [path, name] : kPaths) {
+        if (!CompiledNetwork::updatePathAvailable(path)) {
+            qInfo("update path %s: not in this build or not on this processor", name);
+            QVERIFY(!net.setUpdatePath(path));
+            QCOMPARE(net.updatePath(), UpdatePath::Scalar);
+        }
+    }
+    QVERIFY(net.setUpdatePath(UpdatePath::Auto));
+    QCOMPARE(net.updatePath(), widest);
+}
+
 void TestCompiledNetwork::matchesObjectModel_data() {
+    QTest::addColumn<UpdatePath>("path");
     QTest::addColumn<quint64>("seed");
     QTest::addColumn<double>("stepMs");
-    for (quint64 seed = 1; seed <= 200; ++seed) {
-        const double h = seed % 4 == 0 ? 1.0 : 10.0;
-        QTest::addRow("seed %llu", static_cast<unsigned long long>(seed)) << seed << h;
+    for (const auto& [path, name] : kPaths) {
+        if (!CompiledNetwork::updatePathAvailable(path))
+            continue;  // reported by everyUpdatePathOfTheBuildRuns
+        for (quint64 seed = 1; seed <= kSeeds; ++seed) {
+            const double h = seed % 4 == 0 ? 1.0 : 10.0;
+            QTest::addRow("%s, seed %llu", name, static_cast<unsigned long long>(seed))
+                << path << seed << h;
+        }
     }
 }
 
 void TestCompiledNetwork::matchesObjectModel() {
+    QFETCH(UpdatePath, path);
     QFETCH(quint64, seed);
     QFETCH(double, stepMs);
     Rng rng(seed);
@@ -97,6 +156,7 @@ void TestCompiledNetwork::matchesObjectModel() {
     const std::vector<QString> problems = net.validate();
     QVERIFY2(problems.empty(), problems.empty() ? "" : qPrintable(problems.front()));
     CompiledNetwork compiled(net, stepMs);
+    QVERIFY(compiled.setUpdatePath(path));
     ObjectModelEvaluator reference(net, stepMs);
     QCOMPARE(compiled.size(), int(net.neurons().size()));
 
@@ -125,14 +185,23 @@ void TestCompiledNetwork::matchesObjectModel() {
         }
         QCOMPARE(compiled.motorSpikes(), reference.motorSpikes());
     }
-    totalSpikes_ += spikes;
-    ++rowsRun_;
+    totalSpikes_[path] += spikes;
+    ++rowsRun_[path];
+    for (const Synapse& s : net.synapses()) {
+        if (!s.postSynapse && s.delaySteps > 5)
+            ++longDelaySynapses_[path];
+    }
 }
 
 void TestCompiledNetwork::cleanupTestCase() {
-    // Guards against a comparison that passes because nothing ever fires.
-    if (rowsRun_ == 200) {
-        QVERIFY2(totalSpikes_ > 10000, qPrintable(QString::number(totalSpikes_)));
+    // Guards against a comparison that passes because nothing ever fires, or because the
+    // random networks never have long delays.
+    for (const auto& [path, rows] : rowsRun_) {
+        if (rows == kSeeds) {
+            QVERIFY2(totalSpikes_[path] > 10000, qPrintable(QString::number(totalSpikes_[path])));
+            QVERIFY2(longDelaySynapses_[path] > 1000,
+                     qPrintable(QString::number(longDelaySynapses_[path])));
+        }
     }
 }
 
