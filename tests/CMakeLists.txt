@@ -1,8 +1,11 @@
 # One Qt Test class per file; each file is its own executable and CTest test, run offscreen.
-# arbib_add_test(NAME SOURCE LIBS...) where LIBS is arbib-core or arbib-widgets.
+# arbib_add_test(NAME SOURCE LIBS...) where LIBS is arbib-core or arbib-widgets. Helpers shared by
+# several tests are header-only, in support/.
 function(arbib_add_test name source)
   qt_add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE Qt6::Test arbib-warnings ${ARGN})
+  # Shared test helpers: #include "support/....h".
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR})
   target_compile_definitions(${name} PRIVATE ARBIB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   set_target_properties(${name} PROPERTIES AUTOMOC ON)
   add_test(NAME ${name} COMMAND ${name})

@@ -1,5 +1,6 @@
 // An evolution killed with SIGKILL at any point and then resumed gives exactly the files of an
-// uninterrupted run; a failed write never destroys an earlier result.
+// uninterrupted run; a failed write never destroys an earlier result. The full-disk tests need
+// root (a small tmpfs); they skip without it, and fail under CI.
 #include <QDirIterator>
 #include <QElapsedTimer>
 #include <QJsonDocument>
@@ -9,6 +10,8 @@
 #include <QThread>
 #include <QtTest>
 #include <csignal>
+
+#include "support/Requirement.h"
 
 namespace {
 QStringList evolveArgs(const QString& config, const QString& out) {
@@ -65,6 +68,10 @@ QMap<QString, QByteArray> snapshot(const QString& dir) {
     }
     return files;
 }
+
+constexpr const char* kNoTmpfs = "cannot mount a small tmpfs here";
+constexpr const char* kTmpfsRemedy = "run as root; mount(8) is in the Debian package mount";
+
 /// A tmpfs of `kib` KiB mounted at `path` (needs root, as in CI); unmounted when it goes.
 struct TinyDisk {
     QString path;
@@ -201,7 +208,7 @@ private slots:
         // A 64 KiB file system (tmpfs; needs root, as in CI) holding an earlier, small result.
         const TinyDisk disk(tmp_.filePath(QStringLiteral("tiny")), 64);
         if (!disk.mounted)
-            QSKIP("cannot mount a small tmpfs here (not root?)");
+            ARBIB_REQUIREMENT_MISSING(kNoTmpfs, kTmpfsRemedy);
         const QString& mnt = disk.path;
         const QString trace = mnt + QStringLiteral("/trace.csv");
         QString err;
@@ -242,7 +249,7 @@ private slots:
         QVERIFY(total > 64 * 1024);
         const TinyDisk disk(tmp_.filePath(QStringLiteral("half")), total / 2 / 1024);
         if (!disk.mounted)
-            QSKIP("cannot mount a small tmpfs here (not root?)");
+            ARBIB_REQUIREMENT_MISSING(kNoTmpfs, kTmpfsRemedy);
         const QString& mnt = disk.path;
         const QString out = mnt + QStringLiteral("/job");
         QString err;

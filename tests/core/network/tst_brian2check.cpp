@@ -1,18 +1,32 @@
 // Cross-check of the neuron model against Brian2: random networks are saved as network files,
 // run in CompiledNetwork under constant sensor readings, and scripts/brian2_check.py must find
-// the same spike times when it rebuilds them from standard Brian2 constructs. Skips when
-// python3 or Brian2 (Debian package python3-brian) is not installed.
+// the same spike times when it rebuilds them from standard Brian2 constructs. The interpreter is
+// $ARBIB_PYTHON, else Debian's /usr/bin/python3 (where python3-brian installs Brian2), else
+// python3 on PATH. Without python3 or Brian2 it skips, saying what to install; under CI
+// (CI=true) it fails instead.
+#include <QStandardPaths>
 #include <QtTest>
 
 #include "network/CompiledNetwork.h"
 #include "network/NetworkJson.h"
+#include "support/Requirement.h"
 #include "util/Rng.h"
 
 using namespace arbib;
 
 namespace {
 
-const QString kPython = QStringLiteral("/usr/bin/python3");
+/// The Python interpreter to run the check with (see the top); empty when there is none.
+QString pythonInterpreter() {
+    const QString chosen = qEnvironmentVariable("ARBIB_PYTHON");
+    if (!chosen.isEmpty())
+        return QFileInfo(chosen).isExecutable() ? chosen : QString();
+    const QString debian = QStringLiteral("/usr/bin/python3");
+    if (QFileInfo(debian).isExecutable())
+        return debian;
+    return QStandardPaths::findExecutable(QStringLiteral("python3"));
+}
+
 constexpr int kSteps = 300;
 constexpr double kStepMs = 10.0;
 
@@ -67,18 +81,22 @@ private slots:
     void spikeTimesMatchBrian2();
 
 private:
+    QString python_;
     QString script_;
 };
 
 void TestBrian2Check::initTestCase() {
     script_ = QStringLiteral(ARBIB_SOURCE_DIR "/scripts/brian2_check.py");
-    if (!QFileInfo::exists(kPython))
-        QSKIP("/usr/bin/python3 is not installed");
-    QProcess probe;
-    probe.start(kPython, {QStringLiteral("-c"), QStringLiteral("import brian2")});
-    if (!probe.waitForFinished(120000) || probe.exitCode() != 0) {
-        QSKIP("Brian2 is not installed (apt-get install python3-brian)");
+    python_ = pythonInterpreter();
+    if (python_.isEmpty()) {
+        ARBIB_REQUIREMENT_MISSING("no python3 ($ARBIB_PYTHON, /usr/bin/python3 or on PATH)",
+                                  "Debian: apt-get install python3 python3-brian");
     }
+    QProcess probe;
+    probe.start(python_, {QStringLiteral("-c"), QStringLiteral("import brian2")});
+    if (!probe.waitForFinished(120000) || probe.exitCode() != 0)
+        ARBIB_REQUIREMENT_MISSING("Brian2 is not installed",
+                                  "Debian: apt-get install python3-brian");
 }
 
 void TestBrian2Check::spikeTimesMatchBrian2_data() {
@@ -125,7 +143,7 @@ void TestBrian2Check::spikeTimesMatchBrian2() {
 
     QProcess brian;
     brian.setProcessChannelMode(QProcess::MergedChannels);
-    brian.start(kPython,
+    brian.start(python_,
                 {script_, netPath, QStringLiteral("--ir"), csvValues(frame.ir),
                  QStringLiteral("--light"), csvValues(frame.light), QStringLiteral("--steps"),
                  QString::number(kSteps), QStringLiteral("--step-ms"), QString::number(kStepMs),
@@ -133,7 +151,8 @@ void TestBrian2Check::spikeTimesMatchBrian2() {
     QVERIFY(brian.waitForFinished(300000));
     const QByteArray output = brian.readAll();
     if (brian.exitCode() == 77)
-        QSKIP("Brian2 is not installed");
+        ARBIB_REQUIREMENT_MISSING("Brian2 is not installed",
+                                  "Debian: apt-get install python3-brian");
     QVERIFY2(brian.exitStatus() == QProcess::NormalExit && brian.exitCode() == 0,
              output.constData());
     QVERIFY2(output.contains(QByteArray::number(spikes) + " spikes identical"), output.constData());
