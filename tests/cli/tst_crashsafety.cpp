@@ -1,6 +1,7 @@
 // An evolution killed with SIGKILL at any point and then resumed gives exactly the files of an
-// uninterrupted run; a failed write never destroys an earlier result. The full-disk tests need
-// root (a small tmpfs); they skip without it, and fail under CI.
+// uninterrupted run, continuing each run from its checkpoint (not starting again); resuming a
+// finished job computes nothing; a failed write never destroys an earlier result. The full-disk
+// tests need root (a small tmpfs); they skip without it, and fail under CI.
 #include <QDirIterator>
 #include <QElapsedTimer>
 #include <QJsonDocument>
@@ -12,17 +13,24 @@
 #include <csignal>
 
 #include "support/Requirement.h"
+#include "support/ResumeEvidence.h"
+
+using arbib::testsupport::ResumeEvidence;
 
 namespace {
-QStringList evolveArgs(const QString& config, const QString& out) {
-    return {QStringLiteral("evolve"),
-            QStringLiteral("--config"),
-            config,
-            QStringLiteral("--out"),
-            out,
-            QStringLiteral("--quiet"),
-            QStringLiteral("--threads"),
-            QStringLiteral("2")};
+/// `arbib evolve` on `config` into `out`; with `progress`, one progress line per generation on
+/// stderr (not a terminal), else --quiet.
+QStringList evolveArgs(const QString& config, const QString& out, bool progress = false) {
+    QStringList args{QStringLiteral("evolve"),
+                     QStringLiteral("--config"),
+                     config,
+                     QStringLiteral("--out"),
+                     out,
+                     QStringLiteral("--threads"),
+                     QStringLiteral("2")};
+    if (!progress)
+        args << QStringLiteral("--quiet");
+    return args;
 }
 
 int runToEnd(const QStringList& args, QString* err = nullptr) {
@@ -33,6 +41,42 @@ int runToEnd(const QStringList& args, QString* err = nullptr) {
     if (err)
         *err = QString::fromUtf8(p.readAllStandardError());
     return p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+}
+
+/// The first generation (0-based) that the progress lines ("run R/N gen G/M ...", 1-based) of
+/// `arbib evolve` report for each run (0-based).
+std::map<int, int> firstReported(const QString& progress) {
+    std::map<int, int> first;
+    const QRegularExpression line(QStringLiteral("^run (\\d+)/\\d+ gen (\\d+)/\\d+ "),
+                                  QRegularExpression::MultilineOption);
+    for (auto it = line.globalMatch(progress); it.hasNext();) {
+        const QRegularExpressionMatch m = it.next();
+        first.try_emplace(m.captured(1).toInt() - 1, m.captured(2).toInt() - 1);
+    }
+    return first;
+}
+
+/// Resumes the job in `out` with progress lines and returns what it did wrong by
+/// ResumeEvidence (empty when every run continued from its checkpoint); `rc` and `err` get the
+/// exit status and stderr.
+QString resumeProblems(const QString& config, const QString& out, int* rc, QString* err) {
+    const ResumeEvidence before(out);
+    *rc = runToEnd(evolveArgs(config, out, true) << QStringLiteral("--resume"), err);
+    return before.problems(firstReported(*err));
+}
+
+/// Copies every file below `from` to the same relative path below `to`; returns the count.
+int copyTree(const QString& from, const QString& to) {
+    QDirIterator it(from, QDir::Files | QDir::Hidden, QDirIterator::Subdirectories);
+    int copied = 0;
+    while (it.hasNext()) {
+        const QString source = it.next();
+        const QString target = to + QLatin1Char('/') + QDir(from).relativeFilePath(source);
+        if (!QDir().mkpath(QFileInfo(target).path()) || !QFile::copy(source, target))
+            return -1;
+        ++copied;
+    }
+    return copied;
 }
 
 /// Every file below `dir` with its content; the wall-time column of statistics files dropped.
@@ -169,17 +213,34 @@ private slots:
         QVERIFY(p.waitForFinished(10000));
         QCOMPARE(p.exitStatus(), QProcess::CrashExit);
         QString err;
-        int rc = runToEnd(evolveArgs(config_, out) << QStringLiteral("--resume"), &err);
+        int rc = -1;
+        const QString wrong = resumeProblems(config_, out, &rc, &err);
         if (!QFileInfo::exists(out + QStringLiteral("/config.json"))) {
             // Killed before the job had written anything: a fresh start is the right answer.
             rc = runToEnd(evolveArgs(config_, out), &err);
         }
         QVERIFY2(rc == 0, qPrintable(err));
+        QVERIFY2(wrong.isEmpty(), qPrintable(wrong));
         const QMap<QString, QByteArray> got = snapshot(out);
         QCOMPARE(got.keys(), expected.keys());
         for (auto it = expected.begin(); it != expected.end(); ++it) {
             QVERIFY2(got.value(it.key()) == it.value(), qPrintable(it.key()));
         }
+    }
+
+    void resumingAFinishedJobComputesNothing() {
+        const QString out = tmp_.filePath(QStringLiteral("finished"));
+        QVERIFY(copyTree(tmp_.filePath(QStringLiteral("reference")), out) >= 4);
+        const QMap<QString, QByteArray> before = snapshot(out);
+        const ResumeEvidence evidence(out);
+        QVERIFY(evidence.finished());
+        QString err;
+        int rc = -1;
+        const QString wrong = resumeProblems(config_, out, &rc, &err);
+        QVERIFY2(rc == 0, qPrintable(err));
+        QVERIFY2(wrong.isEmpty(), qPrintable(wrong));
+        QVERIFY2(!err.contains(QStringLiteral(" gen ")), qPrintable(err));
+        QCOMPARE(snapshot(out), before);
     }
 
     void existingOutputIsRefused() {
@@ -259,18 +320,11 @@ private slots:
         QVERIFY2(!err.contains(QStringLiteral("internal error")), qPrintable(err));
 
         const QString moved = tmp_.filePath(QStringLiteral("moved-after-full-disk"));
-        QVERIFY(QDir().mkpath(moved));
-        QDirIterator it(out, QDir::Files | QDir::Hidden, QDirIterator::Subdirectories);
-        int copied = 0;
-        while (it.hasNext()) {
-            const QString from = it.next();
-            const QString to = moved + QLatin1Char('/') + QDir(out).relativeFilePath(from);
-            QVERIFY(QDir().mkpath(QFileInfo(to).path()));
-            QVERIFY(QFile::copy(from, to));
-            ++copied;
-        }
-        QVERIFY(copied >= 2);
-        QCOMPARE(runToEnd(evolveArgs(config_, moved) << QStringLiteral("--resume"), &err), 0);
+        QVERIFY(copyTree(out, moved) >= 2);
+        int resumed = -1;
+        const QString wrong = resumeProblems(config_, moved, &resumed, &err);
+        QVERIFY2(resumed == 0, qPrintable(err));
+        QVERIFY2(wrong.isEmpty(), qPrintable(wrong));
         const QMap<QString, QByteArray> expected = snapshot(reference);
         const QMap<QString, QByteArray> got = snapshot(moved);
         QCOMPARE(got.keys(), expected.keys());

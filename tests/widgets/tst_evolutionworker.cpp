@@ -46,6 +46,11 @@ qint64 maxTimerLateness(const std::function<bool()>& until, int timeoutMs) {
     return worst;
 }
 
+/// The generation of the i-th generationDone signal caught by `spy`.
+int generationAt(const QSignalSpy& spy, int i) {
+    return spy.at(i).at(0).value<GenerationReport>().progress.stats.generation;
+}
+
 }  // namespace
 
 class TestEvolutionWorker : public QObject {
@@ -95,18 +100,18 @@ void TestEvolutionWorker::pausesResumesAndStops() {
     c.resume();
     QCOMPARE(c.state(), EvolutionController::State::Running);
     QTRY_VERIFY_WITH_TIMEOUT(generations.count() > atPause, 30000);
-    // The resumed job continues where it stopped: generation numbers have no gap.
-    const auto first = generations.at(atPause).at(0).value<GenerationReport>();
-    const auto before = generations.at(atPause - 1).at(0).value<GenerationReport>();
-    QVERIFY(first.progress.stats.generation <= before.progress.stats.generation + 1);
+    // The resumed job continues where it stopped: the generation after the last one reported.
+    QCOMPARE(generationAt(generations, atPause), generationAt(generations, atPause - 1) + 1);
     c.stop();
     QTRY_COMPARE_WITH_TIMEOUT(c.state(), EvolutionController::State::Idle, 30000);
     QCOMPARE(ended.count(), 1);
     QCOMPARE(ended.at(0).at(0).toBool(), false);
-    // Stopped jobs can be resumed from the directory.
+    // Stopped jobs can be resumed from the directory, again from where they stopped.
+    const int atStop = static_cast<int>(generations.count());
     QString error;
     QVERIFY2(c.resumeJob(dir.path(), 1, &error), qPrintable(error));
-    QTRY_VERIFY_WITH_TIMEOUT(generations.count() > atPause + 1, 30000);
+    QTRY_VERIFY_WITH_TIMEOUT(generations.count() > atStop, 30000);
+    QCOMPARE(generationAt(generations, atStop), generationAt(generations, atStop - 1) + 1);
     c.stop();
     QTRY_COMPARE_WITH_TIMEOUT(c.state(), EvolutionController::State::Idle, 30000);
 }

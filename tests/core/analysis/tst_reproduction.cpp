@@ -1,12 +1,14 @@
 // The reproduction batch (`arbib reproduce` without its figures): a tiny experiment writes the
 // summary with the documented columns and one row per run, the per-run files, refuses an
-// existing output directory unless resumed or forced, and resuming gives the same summary.
+// existing output directory unless resumed or forced, and resuming a finished reproduction
+// evolves nothing again and gives the same summary.
 #include <QTemporaryDir>
 #include <QtTest>
 
 #include "analysis/Reproduction.h"
 #include "evolution/Fitness.h"
 #include "network/NetworkJson.h"
+#include "support/ResumeEvidence.h"
 #include "util/AtomicFile.h"
 #include "util/InputError.h"
 #include "world/BuiltinWorlds.h"
@@ -130,9 +132,18 @@ void TestReproduction::resumeGivesTheSameSummary() {
     std::vector<ReproductionRunResult> results;
     QVERIFY(runReproduction(config, world, tinyOptions(tmp.path()), results));
     const QByteArray first = readWholeFile(tmp.filePath(QStringLiteral("summary.csv")));
+    const testsupport::ResumeEvidence evolved(reproductionEvolutionDirectory(tmp.path()));
+    QVERIFY(evolved.finished());
     ReproductionOptions resumed = tinyOptions(tmp.path());
     resumed.resume = true;
-    QVERIFY(runReproduction(config, world, resumed, results));
+    std::map<int, int> firstEvolved;  // run -> first generation evolved by the resume
+    QVERIFY(runReproduction(
+        config, world, resumed, results, nullptr, [&](const ReproductionProgress& p) {
+            if (p.stage == ReproductionProgress::Stage::Evolution)
+                firstEvolved.try_emplace(p.evolution.run, p.evolution.stats.generation);
+        }));
+    const QString wrong = evolved.problems(firstEvolved);
+    QVERIFY2(wrong.isEmpty(), qPrintable(wrong));
     QCOMPARE(readWholeFile(tmp.filePath(QStringLiteral("summary.csv"))), first);
     // Resuming with another configuration is refused.
     EvolutionConfig other = config;

@@ -1,5 +1,6 @@
-// Whole evolutionary runs: determinism across thread counts, resume after an interruption,
-// the output directory policy, and that selection actually improves fitness.
+// Whole evolutionary runs: determinism across thread counts, resume after an interruption (it
+// continues from the checkpoint and leaves the earlier generations' files alone), the output
+// directory policy, and that selection actually improves fitness.
 #include <QDir>
 #include <QFile>
 #include <QTemporaryDir>
@@ -8,10 +9,12 @@
 #include "evolution/EvolutionJob.h"
 #include "evolution/EvolutionRun.h"
 #include "evolution/Fitness.h"
+#include "support/ResumeEvidence.h"
 #include "util/InputError.h"
 #include "world/BuiltinWorlds.h"
 
 using namespace arbib;
+using arbib::testsupport::ResumeEvidence;
 
 class TestEvolutionRun : public QObject {
     Q_OBJECT
@@ -21,6 +24,7 @@ private slots:
     void resumeEqualsUninterruptedRun_data();
     void resumeEqualsUninterruptedRun();
     void existingDirectoryIsRefused();
+    void resumingAFinishedJobEvaluatesNothing();
     void smallEvolutionImprovesFitness();
 };
 
@@ -72,6 +76,20 @@ QMap<QString, QByteArray> jobFiles(const QString& dir) {
         }
     }
     return files;
+}
+
+/// Resumes the job in `dir` and returns what it did wrong by ResumeEvidence (empty when every
+/// run continued from its checkpoint and the earlier files were left alone).
+QString resumeProblems(const EvolutionConfig& c, const World& world, const QString& dir,
+                       int threads, std::atomic<bool>* cancel = nullptr) {
+    const ResumeEvidence before(dir);
+    std::map<int, int> first;
+    const JobOutcome outcome = runEvolutionJob(
+        c, world, {dir, threads, true, false}, cancel,
+        [&](const EvolutionProgress& p) { first.try_emplace(p.run, p.stats.generation); });
+    if (outcome != JobOutcome::Finished)
+        return QStringLiteral("the resumed job did not finish");
+    return before.problems(first);
 }
 
 }  // namespace
@@ -165,8 +183,11 @@ void TestEvolutionRun::resumeEqualsUninterruptedRun() {
         f.write(QByteArray::number(stopAfterGeneration + 1) + ",999,1,1,1,1,0,1,4,0,0,0.1\n");
     }
     cancel = false;
-    QVERIFY(runEvolutionJob(c, world, {parts.path(), 1, true, false}, &cancel) ==
-            JobOutcome::Finished);
+    const ResumeEvidence saved(parts.path());
+    QCOMPARE(saved.checkpointGeneration(stopAfterRun), stopAfterGeneration);
+    QVERIFY(saved.stampedCount() >= stopAfterGeneration + 1);
+    const QString wrong = resumeProblems(c, world, parts.path(), 1, &cancel);
+    QVERIFY2(wrong.isEmpty(), qPrintable(wrong));
     const auto a = jobFiles(whole.path()), b = jobFiles(parts.path());
     QCOMPARE(a.keys(), b.keys());
     for (const QString& k : a.keys()) QVERIFY2(a[k] == b[k], qPrintable(k));
@@ -185,11 +206,27 @@ void TestEvolutionRun::existingDirectoryIsRefused() {
     other.seed = 5;
     QVERIFY_THROWS_EXCEPTION(InputError,
                              runEvolutionJob(other, world, {dir.path(), 1, true, false}));
-    // Resuming a finished job does nothing and succeeds; --force starts again.
-    QVERIFY(runEvolutionJob(c, world, {dir.path(), 1, true, false}) == JobOutcome::Finished);
+    // --force starts again.
     QVERIFY(runEvolutionJob(other, world, {dir.path(), 1, false, true}) == JobOutcome::Finished);
     QCOMPARE(readEvolutionConfigFile(dir.filePath(QStringLiteral("config.json"))).seed,
              std::uint64_t(5));
+}
+
+void TestEvolutionRun::resumingAFinishedJobEvaluatesNothing() {
+    const World world = builtinWorld(QStringLiteral("arena"));
+    EvolutionConfig c = smallConfig();
+    c.runs = 2;
+    c.generations = 2;
+    QTemporaryDir dir;
+    QVERIFY(runEvolutionJob(c, world, {dir.path(), 2, false, false}) == JobOutcome::Finished);
+    const auto before = jobFiles(dir.path());
+    const ResumeEvidence finished(dir.path());
+    QVERIFY(finished.finished());
+    QCOMPARE(finished.stampedCount(), 2 * (2 + 1));  // best-gen-000, -001 and the checkpoint
+    // No progress report (no generation evaluated), no file written again, the same job.
+    const QString wrong = resumeProblems(c, world, dir.path(), 2);
+    QVERIFY2(wrong.isEmpty(), qPrintable(wrong));
+    QCOMPARE(jobFiles(dir.path()), before);
 }
 
 void TestEvolutionRun::smallEvolutionImprovesFitness() {
