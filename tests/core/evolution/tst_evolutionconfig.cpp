@@ -1,4 +1,8 @@
-// The evolution configuration file: defaults, round trip, strict errors and the stable hash.
+// The evolution configuration file: defaults (as documented), round trip, strict errors and the
+// stable hash.
+#include <QFile>
+#include <QJsonDocument>
+#include <QJsonParseError>
 #include <QTest>
 
 #include "evolution/EvolutionConfig.h"
@@ -10,6 +14,8 @@ class TestEvolutionConfig : public QObject {
     Q_OBJECT
 private slots:
     void defaultsAreThePapers();
+    void documentedConfigurationIsTheDefault();
+    void defaultConfigurationHash();
     void roundTripIsExact();
     void missingKeysTakeDefaults();
     void badInputNamesTheKey_data();
@@ -18,19 +24,78 @@ private slots:
 };
 
 void TestEvolutionConfig::defaultsAreThePapers() {
+    // Every default as docs/evolution.md documents it (its "Configuration file" block is checked
+    // against the code by documentedConfigurationIsTheDefault).
     const EvolutionConfig c;
-    QCOMPARE(c.populationSize, 100);
+    QCOMPARE(c.populationSize, 100);  // the paper's run size
     QCOMPARE(c.generations, 100);
     QCOMPARE(c.runs, 10);
+    QCOMPARE(c.seed, std::uint64_t(1));
+    QCOMPARE(c.world, QStringLiteral("arena"));
+    QCOMPARE(c.eliteCount, 2);
+    QCOMPARE(c.crossoverProbability, 0.7);
+    QCOMPARE(c.mutationProbability, 0.5);
+    QCOMPARE(c.mutationAttempts, 2);
     QCOMPARE(c.weightPerturbationProbability, 0.0);  // perturbation off by default
-    // IR: the side sensors 0 and 5 rewarded, all others penalised (docs/evolution.md).
-    for (int i = 0; i < 8; ++i) {
-        const double k = c.evaluation.k[static_cast<std::size_t>(i)];
-        QVERIFY((i == 0 || i == 5) ? k > 0.0 : k < 0.0);
-    }
-    for (int i = 8; i < 16; ++i) QCOMPARE(c.evaluation.k[static_cast<std::size_t>(i)], 0.0);
-    QVERIFY(c.evaluation.k[16] > 0.0 && c.evaluation.k[18] > 0.0);
-    QVERIFY(c.evaluation.k[17] <= 0.0 && c.evaluation.k[19] <= 0.0);
+    QCOMPARE(c.weightPerturbationSdMv, 3.0);
+    QCOMPARE(c.initialOperatorsMin, 3);
+    QCOMPARE(c.initialOperatorsMax, 8);
+
+    const OperatorParams& o = c.operators;
+    QCOMPARE(o.constraintProbability, 0.7);
+    QCOMPARE(o.weightMinMv, 8.0);
+    QCOMPARE(o.weightMaxMv, 30.0);
+    QCOMPARE(o.excitatoryProbability, 0.75);
+    QCOMPARE(o.delayMinSteps, 1);
+    QCOMPARE(o.delayMaxSteps, 3);
+    QCOMPARE(o.maxNeurons, 40);
+    QCOMPARE(o.maxSynapses, 120);
+    // add_neuron, delete_neuron, add_synapse, delete_synapse, add_sensor_to, add_turn,
+    // add_reflex, add_interneuron, add_forward
+    QCOMPARE(o.weights, (std::array<double, kGenomeOperatorCount>{0.5, 4.0, 1.0, 2.0, 2.0, 1.0, 1.0,
+                                                                  1.0, 1.0}));
+
+    const EvaluationParams& e = c.evaluation;
+    QCOMPARE(e.steps, 2000);
+    QCOMPARE(e.trials, 1);
+    QVERIFY(e.startPoses == StartPoses::WorldDefault);
+    // IR: the sides (0, 5) +0.002, front (2, 3) and back (6, 7) -0.002, diagonals (1, 4)
+    // -0.001; light 0; forward spikes +1, reverse -1.
+    QCOMPARE(e.k, (std::array<double, 20>{0.002,  -0.001, -0.002, -0.002, -0.001, 0.002, -0.002,
+                                          -0.002, 0,      0,      0,      0,      0,     0,
+                                          0,      0,      1,      -1,     1,      -1}));
+    QCOMPARE(e.k, obstacleAvoidanceCoefficients());
+    QCOMPARE(e.controlPeriodS, 0.030);
+    QCOMPARE(e.neuronSubsteps, 3);
+    QCOMPARE(e.maxWheelSpeed, 0.08);
+    QVERIFY(e.sensorNoise);
+    QVERIFY(e.motorNoise);
+}
+
+void TestEvolutionConfig::documentedConfigurationIsTheDefault() {
+    // The JSON block of docs/evolution.md ("Configuration file") is what --print-config writes.
+    QFile doc(QStringLiteral(ARBIB_SOURCE_DIR "/docs/evolution.md"));
+    QVERIFY(doc.open(QIODevice::ReadOnly | QIODevice::Text));
+    const QString text = QString::fromUtf8(doc.readAll());
+    const qsizetype section = text.indexOf(QStringLiteral("## Configuration file"));
+    QVERIFY(section >= 0);
+    const qsizetype start = text.indexOf(QStringLiteral("```json\n"), section);
+    QVERIFY(start >= 0);
+    const qsizetype end = text.indexOf(QStringLiteral("```"), start + 8);
+    QVERIFY(end > start);
+    QJsonParseError error{};
+    const QJsonDocument documented =
+        QJsonDocument::fromJson(text.mid(start + 8, end - start - 8).toUtf8(), &error);
+    QVERIFY2(error.error == QJsonParseError::NoError, qPrintable(error.errorString()));
+    QCOMPARE(documented.object(), evolutionConfigToJson(EvolutionConfig{}));
+}
+
+void TestEvolutionConfig::defaultConfigurationHash() {
+    // The hash of today's defaults, as the stats.csv preamble and summary.md of a default job
+    // print it (docs/reproduction.md quotes it). An intentional change of the defaults must
+    // update this literal, docs/evolution.md and docs/reproduction.md in the same commit; an
+    // unintended one fails here.
+    QCOMPARE(configHashString(EvolutionConfig{}), QStringLiteral("972cdcc060fc271b"));
 }
 
 void TestEvolutionConfig::roundTripIsExact() {
