@@ -1,5 +1,6 @@
 // Every malformed file in tests/data/bad-input/ (manifest.tsv) given to the CLI: exit status 2,
-// a message that names the file and says what is wrong, and no output file touched.
+// a message that names the file and says what is wrong (the manifest's fragment of the actual
+// problem), and no output file touched.
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -46,6 +47,9 @@ private slots:
             if (line.isEmpty() || line.startsWith(QLatin1Char('#')))
                 continue;
             const QStringList f = line.split(QLatin1Char('\t'));
+            // A message naming the file alone would let a file rejected for the wrong reason pass.
+            QVERIFY2(!f.value(2).trimmed().isEmpty(),
+                     qPrintable(f[1] + QStringLiteral(": no fragment")));
             QTest::newRow(qPrintable(f[1])) << f[0] << f[1] << f.value(2) << (f.size() > 3);
             ++rows;
         }
