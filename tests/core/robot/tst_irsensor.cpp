@@ -9,6 +9,8 @@
 
 using namespace arbib;
 
+Q_DECLARE_METATYPE(arbib::IrModel)
+
 namespace {
 
 // docs/robot-model.md: forward offsets in 2 mm pixels and the value of each sample point.
@@ -71,6 +73,8 @@ private slots:
     void kheperaIITable_data();
     void kheperaIITable();
     void kheperaIINoiseBounds();
+    void noiseSpreadIsTheDocumented_data();
+    void noiseSpreadIsTheDocumented();
 };
 
 void TestIrSensor::michelNoiseFree_data() {
@@ -218,6 +222,52 @@ void TestIrSensor::kheperaIINoiseBounds() {
         const double v = sim.sense(rng).ir[2];
         QVERIFY(v >= 0.9 * 190.0 - 1e-6 && v < 1.1 * 190.0 + 1e-6);
     }
+}
+
+void TestIrSensor::noiseSpreadIsTheDocumented_data() {
+    QTest::addColumn<IrModel>("model");
+    QTest::addColumn<double>("mm");
+    QTest::addColumn<double>("expected");  // the noise-free reading of the front sensors
+    QTest::newRow("michel 30 mm") << IrModel::Michel1996 << 30.0 << 770.0;
+    QTest::newRow("michel 41 mm") << IrModel::Michel1996 << 41.0 << 160.0;
+    QTest::newRow("khepera II 40 mm") << IrModel::KheperaII << 40.0 << 190.0;
+    QTest::newRow("khepera II 15 mm") << IrModel::KheperaII << 15.0 << 725.0;
+}
+
+void TestIrSensor::noiseSpreadIsTheDocumented() {
+    // docs/robot-model.md: with noise a reading S >= 7 is S x U[0.90, 1.10) (clipped at 1023,
+    // not reached by these rows); without noise it is S, at every call.
+    QFETCH(IrModel, model);
+    QFETCH(double, mm);
+    QFETCH(double, expected);
+    Rng rng(17);
+    const KheperaSim quiet = robotFacingWall(mm, model, false);
+    const SensorFrame first = quiet.sense(rng);
+    QVERIFY(std::abs(first.ir[2] - expected) < 1e-6 && std::abs(first.ir[3] - expected) < 1e-6);
+    for (int trial = 0; trial < 100; ++trial) {
+        const SensorFrame f = quiet.sense(rng);
+        QVERIFY(f.ir[2] == first.ir[2] && f.ir[3] == first.ir[3]);  // bit for bit
+    }
+
+    const KheperaSim noisy = robotFacingWall(mm, model, true);
+    const int n = 4000;
+    double lo = 1e9, hi = -1e9, sum = 0.0, sumSq = 0.0;
+    for (int trial = 0; trial < n / 2; ++trial) {
+        const SensorFrame f = noisy.sense(rng);
+        for (const double v : {f.ir[2], f.ir[3]}) {
+            lo = std::min(lo, v);
+            hi = std::max(hi, v);
+            sum += v / expected;
+            sumSq += (v / expected) * (v / expected);
+        }
+    }
+    const double mean = sum / n, sd = std::sqrt(sumSq / n - mean * mean);
+    qInfo("factor: min %.4f max %.4f mean %.4f sd %.4f", lo / expected, hi / expected, mean, sd);
+    QVERIFY(lo >= 0.90 * expected - 1e-9 && hi < 1.10 * expected + 1e-9);  // within +-10 %
+    QVERIFY(lo < 0.91 * expected && hi > 1.09 * expected);                 // and all of it
+    QVERIFY(std::abs(mean - 1.0) < 0.01);
+    const double uniformSd = 0.20 / std::sqrt(12.0);  // of U[0.9, 1.1)
+    QVERIFY2(std::abs(sd - uniformSd) < 0.1 * uniformSd, qPrintable(QString::number(sd)));
 }
 
 QTEST_GUILESS_MAIN(TestIrSensor)
