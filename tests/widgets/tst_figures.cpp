@@ -1,6 +1,6 @@
 // The figures of `arbib reproduce`, rendered headless: each figure has content (not a blank
-// image), the network figure draws the pruned Figure 2 network, and a tiny reproduction writes
-// all four PNG files for the chosen run.
+// image), the network figure draws the pruned Figure 2 network, the spike figure one row per
+// motor neuron, and a tiny reproduction writes all four PNG files for the chosen run.
 #include <QTemporaryDir>
 #include <QtTest>
 #include <set>
@@ -46,6 +46,34 @@ int pixelsNear(const QImage& img, QColor c) {
         }
     }
     return n;
+}
+
+/// The pixels that are `c` blended with the white background (anti-aliased thin lines are
+/// mostly such blends): how many, and their bounding box.
+struct Extent {
+    int pixels = 0;
+    QRect box;
+};
+Extent tintExtent(const QImage& img, QColor c) {
+    const QImage rgb = img.convertToFormat(QImage::Format_RGB32);
+    const double d[3] = {255.0 - c.red(), 255.0 - c.green(), 255.0 - c.blue()};
+    const double dd = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    Extent e;
+    for (int y = 0; y < rgb.height(); ++y) {
+        for (int x = 0; x < rgb.width(); ++x) {
+            const QColor p = rgb.pixelColor(x, y);
+            const double q[3] = {255.0 - p.red(), 255.0 - p.green(), 255.0 - p.blue()};
+            // p = a c + (1 - a) white, with a fitted by least squares.
+            const double a = (q[0] * d[0] + q[1] * d[1] + q[2] * d[2]) / dd;
+            double residual = 0.0;
+            for (int i = 0; i < 3; ++i) residual += std::abs(q[i] - a * d[i]);
+            if (a > 0.25 && residual < 24.0) {
+                ++e.pixels;
+                e.box |= QRect(x, y, 1, 1);
+            }
+        }
+    }
+    return e;
 }
 
 void verifyNotBlank(const QImage& img, double minInk) {
@@ -104,17 +132,41 @@ void TestFigures::pathFigureDrawsWorldAndTrail() {
 }
 
 void TestFigures::spikeFigureHasOneRowPerMotorNeuron() {
+    // Figure 2's motor neurons 101-104 (left forward, left reverse, right forward, right
+    // reverse): neuron k spikes every 10 control steps during its first (k + 1) x 200 steps.
+    // Each row is drawn in its own colour: row k must be a band of its own, below row k - 1,
+    // holding neuron k's ticks (the longest train is the lowest row).
     const Network net = figure2();
     std::vector<SpikeEvent> spikes;
-    for (int i = 0; i < 300; ++i) {
-        spikes.push_back({i * 20.0, 101});  // left forward: a spike every 20 ms
-        if (i % 3 == 0)
-            spikes.push_back({i * 20.0, 104});
+    for (int k = 0; k < 4; ++k) {
+        for (int step = 0; step < (k + 1) * 200; step += 10)
+            spikes.push_back({step * 30.0, 101 + k});
     }
     const QImage none = renderMotorSpikeFigure(net, {}, 30.0, 1000, QStringLiteral("Figure 4"));
     const QImage img = renderMotorSpikeFigure(net, spikes, 30.0, 1000, QStringLiteral("Figure 4"));
     verifyNotBlank(img, 0.01);
-    QVERIFY(inkAndColours(img).first > inkAndColours(none).first + 0.005);
+    const QColor rowColours[4] = {QColor(31, 119, 180), QColor(255, 127, 14), QColor(44, 160, 44),
+                                  QColor(148, 103, 189)};
+    QRect previous;
+    for (int k = 0; k < 4; ++k) {
+        QCOMPARE(tintExtent(none, rowColours[k]).pixels, 0);  // no spikes, no ticks
+        const Extent e = tintExtent(img, rowColours[k]);
+        const QString where = QStringLiteral("row %1: %2 pixels in x %3..%4, y %5..%6")
+                                  .arg(k)
+                                  .arg(e.pixels)
+                                  .arg(e.box.left())
+                                  .arg(e.box.right())
+                                  .arg(e.box.top())
+                                  .arg(e.box.bottom());
+        qInfo("%s", qPrintable(where));
+        QVERIFY2(e.pixels > 100, qPrintable(where));
+        QVERIFY2(e.box.height() < img.height() / 8, qPrintable(where));  // one band
+        if (k > 0) {
+            QVERIFY2(e.box.top() > previous.bottom(), qPrintable(where));         // below the last
+            QVERIFY2(e.box.right() > previous.right() + 100, qPrintable(where));  // longer
+        }
+        previous = e.box;
+    }
 }
 
 void TestFigures::fitnessFigureDraws() {
