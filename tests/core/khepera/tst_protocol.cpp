@@ -77,24 +77,51 @@ private slots:
         QVERIFY(!s.hasLine());
     }
 
+    void parsesGoodReplies_data() {
+        QTest::addColumn<Command>("command");
+        QTest::addColumn<QByteArray>("line");
+        QTest::addColumn<QList<int>>("values");
+        const int min = std::numeric_limits<std::int32_t>::min();
+        const int max = std::numeric_limits<std::int32_t>::max();
+        QTest::newRow("proximity") << Command::ReadProximity << QByteArray("n,0,1023,5,6,7,8,9,10")
+                                   << QList<int>{0, 1023, 5, 6, 7, 8, 9, 10};
+        QTest::newRow("light") << Command::ReadLight
+                               << QByteArray("o,50,500,450,480,499,60,70,1023")
+                               << QList<int>{50, 500, 450, 480, 499, 60, 70, 1023};
+        QTest::newRow("position counters extremes")
+            << Command::ReadPositionCounters << QByteArray("h,-2147483648,2147483647")
+            << QList<int>{min, max};
+        QTest::newRow("position counters") << Command::ReadPositionCounters
+                                           << QByteArray("h,12345,-678") << QList<int>{12345, -678};
+        QTest::newRow("speed") << Command::ReadSpeed << QByteArray("e,-10,10")
+                               << QList<int>{-10, 10};
+        QTest::newRow("speed with spaces and plus")
+            << Command::ReadSpeed << QByteArray("e, +3 ,-127") << QList<int>{3, -127};
+        QTest::newRow("motion status") << Command::ReadMotionStatus << QByteArray("k,1,0,0,1,0,-3")
+                                       << QList<int>{1, 0, 0, 1, 0, -3};
+        QTest::newRow("analog") << Command::ReadAnalog << QByteArray("i,512") << QList<int>{512};
+        QTest::newRow("set speed") << Command::SetSpeed << QByteArray("d") << QList<int>{};
+    }
     void parsesGoodReplies() {
-        Reply r = parseReply(Command::ReadProximity, "n,0,1023,5,6,7,8,9,10");
+        QFETCH(Command, command);
+        QFETCH(QByteArray, line);
+        QFETCH(QList<int>, values);
+        const Reply r = parseReply(command, line);
         QVERIFY2(r.ok(), qPrintable(r.detail));
-        QCOMPARE(r.count, 8);
-        QCOMPARE(r.values[1], 1023);
-        QCOMPARE(r.values[7], 10);
-        r = parseReply(Command::ReadPositionCounters, "h,-2147483648,2147483647");
-        QVERIFY(r.ok());
-        QCOMPARE(r.values[0], std::numeric_limits<std::int32_t>::min());
-        r = parseReply(Command::ReadVersion, "b,5.02,5.01");
-        QVERIFY(r.ok());
+        QVERIFY(r.command == command);
+        QCOMPARE(r.count, static_cast<int>(values.size()));
+        for (int i = 0; i < kMaxValues; ++i) {
+            // The values in order; the slots past the count stay 0.
+            QCOMPARE(r.values[static_cast<std::size_t>(i)], i < values.size() ? values[i] : 0);
+        }
+    }
+
+    void parsesVersionReply() {
+        const Reply r = parseReply(Command::ReadVersion, "b,5.02,5.01");
+        QVERIFY2(r.ok(), qPrintable(r.detail));
         QCOMPARE(r.bios, QByteArray("5.02"));
         QCOMPARE(r.protocol, QByteArray("5.01"));
-        QVERIFY(parseReply(Command::SetSpeed, "d").ok());
-        QVERIFY(parseReply(Command::ReadMotionStatus, "k,1,0,0,1,0,-3").ok());
-        QVERIFY(parseReply(Command::ReadAnalog, "i,512").ok());
-        QVERIFY(parseReply(Command::ReadSpeed, "e,-10,10").ok());
-        QVERIFY(parseReply(Command::ReadLight, "o,50,500,450,480,499,60,70,1023").ok());
+        QCOMPARE(r.count, 0);
     }
 
     void rejectsBadReplies_data() {
