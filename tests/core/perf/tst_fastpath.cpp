@@ -134,7 +134,8 @@ private slots:
         QTest::addColumn<QByteArray>("traceHash");
         QTest::addColumn<QByteArray>("spikeHash");
         // 10019 steps (arbib run's default), seed 1. Hashes of the rows of `arbib run --trace
-        // --spikes` recorded before the optimisations (docs/performance.md says how).
+        // --spikes` recorded before the optimisations, at commit d32bc64 (docs/performance.md,
+        // "The golden traces", gives the commands).
         QTest::newRow("figure2 arena michel")
             << examplePath(QStringLiteral("figure2.json")) << QStringLiteral("arena") << false
             << true
