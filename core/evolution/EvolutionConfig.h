@@ -89,7 +89,7 @@ struct EvaluationParams {
     ContactModel contact = ContactModel::KSim;
     /// k_c, added to a_j for every control step in which the robot bumped (the trace's
     /// collision column > 0), divided by T like the other terms. 0 in the paper's fitness;
-    /// negative in the default (docs/evolution.md) so that following a wall in contact does
+    /// negative in the default (-10, docs/evolution.md) so that following a wall in contact does
     /// not pay.
     double contactCoefficient = kDefaultContactCoefficient;
     /// KSim's IR noise order (KheperaParams::ksimSaturation).

@@ -135,10 +135,11 @@ private slots:
         QTest::addColumn<QByteArray>("spikeHash");
         QTest::addColumn<QString>("contact");
         // 10019 steps (arbib run's default), seed 1. Hashes of the rows of `arbib run --trace
-        // --spikes` recorded before the optimisations (docs/performance.md says how), under
-        // the frictionless `slide` contacts of that time, which must still reproduce them.
-        // figure6-v1.json is examples/networks/figure6.json as it was then (the example now
-        // routes neuron 6 straight to the motor, as the paper's text has it).
+        // --spikes` recorded before the optimisations, at commit d32bc64 (docs/performance.md,
+        // "The golden traces", gives the commands), under the frictionless `slide` contacts of
+        // that time, which must still reproduce them. figure6-v1.json is
+        // examples/networks/figure6.json as it was then (the example now routes neuron 6
+        // straight to the motor, as the paper's text has it).
         QTest::newRow("figure2 arena michel")
             << examplePath(QStringLiteral("figure2.json")) << QStringLiteral("arena") << false
             << true
