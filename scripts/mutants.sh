@@ -67,18 +67,33 @@ mutant tmpfs-missing-under-ci - '' '' \
 what[tmpfs-missing-under-ci]='CI=true as a user who cannot mount: the full-disk tests must fail, not skip'
 
 mutant michel-wrong-reason core/world/MichelWorld.cpp \
-    'b.maxX > 1.0 + kArenaTolerance || b.maxY > 1.0 + kArenaTolerance) {' \
-    'false) {' 'tst_badinput'
+    'if (!(x > 0.0 && x < 1000.0 && y > 0.0 && y < 1000.0)) {' \
+    'if (false) {' 'tst_badinput'
 what[michel-wrong-reason]='a Michel object outside the world is rejected later, for another reason'
 
-mutant ir-noise-off-kheperaII core/robot/Khepera.cpp \
+mutant ir-noise-off-kheperaII core/robot/KheperaIIIrSensor.cpp \
     'value = std::min(value * rng.uniform(0.90, 1.10), kIrMax);' \
     'value = std::min(value + 0.0 * rng.uniform(0.90, 1.10), kIrMax);' 'tst_irsensor'
 what[ir-noise-off-kheperaII]='the Khepera II IR noise factor is drawn but not applied'
 
-mutant ir-noise-narrow-michel core/robot/Khepera.cpp \
+mutant ir-noise-narrow-michel core/robot/MichelIrSensor.cpp \
     'value *= rng.uniform(0.90, 1.10);' 'value *= rng.uniform(0.95, 1.05);' 'tst_irsensor'
 what[ir-noise-narrow-michel]='the Michel IR noise is +-5 % instead of the documented +-10 %'
+
+mutant ksim-never-front core/robot/KSimContact.cpp \
+    'if (std::abs(along) >= std::cos(params.ksimFrontHalfAngle)) {' \
+    'if (std::abs(along) > 1.5) {' 'tst_contactmodel'
+what[ksim-never-front]='KSim contacts: every hit is treated as a side hit (a head-on robot creeps back and forth)'
+
+mutant friction-ignored core/robot/FrictionContact.cpp \
+    'std::max(0.0, slide - frictionCoefficient * stopped) / slide' \
+    'std::max(0.0, slide - 0.0 * stopped) / slide' 'tst_contactmodel tst_fastpath'
+what[friction-ignored]='friction contacts slide freely (the coefficient is not applied)'
+
+mutant contact-term-dropped core/evolution/Fitness.cpp \
+    'sum += contactCoefficient * static_cast<double>(contactSteps);' \
+    'sum += 0.0 * static_cast<double>(contactSteps);' 'tst_fitness'
+what[contact-term-dropped]='the fitness ignores the steps in contact (k_c)'
 
 mutant protocol-value-off-by-one core/khepera/Protocol.cpp \
     'r.values[static_cast<std::size_t>(i)] = static_cast<std::int32_t>(v);' \

@@ -344,7 +344,7 @@ void writeSummary(const QString& outDir, const EvolutionConfig& config, const Wo
             ++lowContact;
     }
     md += QStringLiteral(
-              "%1 in contact with an obstacle in at most 2 %% of the test steps: %2 of %3 runs. "
+              "%1 in contact with an obstacle in at most 2 % of the test steps: %2 of %3 runs. "
               "**Keeps %1 from 5 of 5 starts in %4 runs; under the Khepera II IR model in %5 "
               "runs.**\n\n")
               .arg(toString(target))
@@ -386,7 +386,7 @@ void writeSummary(const QString& outDir, const EvolutionConfig& config, const Wo
     }
     md += QStringLiteral(
         "\n## Robustness and transfer\n\nThe same network and noise seed from four more "
-        "starts (centre facing +x; lower left, upper left and upper right corner regions, 15 %% "
+        "starts (centre facing +x; lower left, upper left and upper right corner regions, 15 % "
         "of the arena from both sides, facing the centre) and from the world's start with the "
         "Khepera II IR calibration.\n\n| run | world start | centre | lower left | upper left | "
         "upper right | starts kept | Khepera II | Khepera II collisions |\n"

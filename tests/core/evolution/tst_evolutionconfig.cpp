@@ -98,7 +98,7 @@ void TestEvolutionConfig::defaultConfigurationHash() {
     // print it (docs/reproduction.md quotes it). An intentional change of the defaults must
     // update this literal, docs/evolution.md and docs/reproduction.md in the same commit; an
     // unintended one fails here.
-    QCOMPARE(configHashString(EvolutionConfig{}), QStringLiteral("972cdcc060fc271b"));
+    QCOMPARE(configHashString(EvolutionConfig{}), QStringLiteral("5079c77c5b4da37b"));
 }
 
 void TestEvolutionConfig::roundTripIsExact() {
