@@ -883,6 +883,22 @@
         <source>Real Khepera not connected: %1</source>
         <translation>Echter Khepera nicht verbunden: %1</translation>
     </message>
+    <message>
+        <source>&amp;Contact Model</source>
+        <translation>&amp;Kontaktmodell</translation>
+    </message>
+    <message>
+        <source>&amp;KSim (front hit stops, side hit pushes back)</source>
+        <translation>&amp;KSim (Frontalstoß hält an, seitlicher Stoß schiebt zurück)</translation>
+    </message>
+    <message>
+        <source>&amp;Friction (Coulomb)</source>
+        <translation>&amp;Reibung (Coulomb)</translation>
+    </message>
+    <message>
+        <source>&amp;Slide (frictionless, earlier releases)</source>
+        <translation>&amp;Gleiten (reibungsfrei, frühere Versionen)</translation>
+    </message>
 </context>
 <context>
     <name>arbib::NetworkCommands</name>
@@ -1356,6 +1372,18 @@ Ein Neuron ziehen, um es zu verschieben; Umschalt+Ziehen von einem Neuron zu ein
     <message>
         <source>Estimated (odometry): x %1 mm, y %2 mm, heading %3°</source>
         <translation>Geschätzt (Odometrie): x %1 mm, y %2 mm, Richtung %3°</translation>
+    </message>
+    <message>
+        <source>The simulated robot hit an obstacle in the last step (the contact model&apos;s bump state, as Michel&apos;s simulator shows it)</source>
+        <translation>Der simulierte Roboter ist im letzten Schritt an ein Hindernis gestoßen (der Stoßzustand des Kontaktmodells, wie ihn Michels Simulator zeigt)</translation>
+    </message>
+    <message>
+        <source>(Bump)</source>
+        <translation>(Stoß)</translation>
+    </message>
+    <message>
+        <source>No contact</source>
+        <translation>Kein Kontakt</translation>
     </message>
 </context>
 <context>

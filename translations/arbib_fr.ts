@@ -883,6 +883,22 @@
         <source>Real Khepera not connected: %1</source>
         <translation>Khepera réel non connecté : %1</translation>
     </message>
+    <message>
+        <source>&amp;Contact Model</source>
+        <translation>Modèle de &amp;contact</translation>
+    </message>
+    <message>
+        <source>&amp;KSim (front hit stops, side hit pushes back)</source>
+        <translation>&amp;KSim (choc frontal : arrêt ; choc latéral : recul)</translation>
+    </message>
+    <message>
+        <source>&amp;Friction (Coulomb)</source>
+        <translation>&amp;Frottement (Coulomb)</translation>
+    </message>
+    <message>
+        <source>&amp;Slide (frictionless, earlier releases)</source>
+        <translation>&amp;Glissement (sans frottement, versions précédentes)</translation>
+    </message>
 </context>
 <context>
     <name>arbib::NetworkCommands</name>
@@ -1356,6 +1372,18 @@ Glissez un neurone pour le déplacer ; Maj+glisser d’un neurone à un autre (o
     <message>
         <source>Estimated (odometry): x %1 mm, y %2 mm, heading %3°</source>
         <translation>Estimé (odométrie) : x %1 mm, y %2 mm, cap %3°</translation>
+    </message>
+    <message>
+        <source>The simulated robot hit an obstacle in the last step (the contact model&apos;s bump state, as Michel&apos;s simulator shows it)</source>
+        <translation>Le robot simulé a heurté un obstacle au dernier pas (l&apos;état de choc du modèle de contact, comme l&apos;affiche le simulateur de Michel)</translation>
+    </message>
+    <message>
+        <source>(Bump)</source>
+        <translation>(Choc)</translation>
+    </message>
+    <message>
+        <source>No contact</source>
+        <translation>Aucun contact</translation>
     </message>
 </context>
 <context>
