@@ -65,13 +65,13 @@ enum class StartPoses {
 QString toString(StartPoses s);
 
 /// Default k_c: the cost of one control step in contact with an obstacle (docs/evolution.md).
-constexpr double kDefaultContactCoefficient = -10.0;
+constexpr double kDefaultContactCoefficient = -5.0;
 
 /// The evaluation of section 2.3.
 struct EvaluationParams {
-    /// T, control steps per trial (30 ms each: 90 s, long enough to meet three corners of
+    /// T, control steps per trial (30 ms each: 60 s, long enough to meet two corners of
     /// `arena` from its start pose, so that a network must handle walls, not only one wall).
-    int steps = 3000;
+    int steps = 2000;
     int trials = 1;  ///< a_j is the mean of a over the trials
     /// From the world's start pose, as the paper's runs start (Figure 7: lower right, facing up).
     StartPoses startPoses = StartPoses::WorldDefault;
@@ -89,7 +89,7 @@ struct EvaluationParams {
     ContactModel contact = ContactModel::KSim;
     /// k_c, added to a_j for every control step in which the robot bumped (the trace's
     /// collision column > 0), divided by T like the other terms. 0 in the paper's fitness;
-    /// negative in the default (-10, docs/evolution.md) so that following a wall in contact does
+    /// negative in the default (-5, docs/evolution.md) so that following a wall in contact does
     /// not pay.
     double contactCoefficient = kDefaultContactCoefficient;
     /// KSim's IR noise order (KheperaParams::ksimSaturation).

@@ -148,17 +148,17 @@ BehaviourReport classifyBehaviour(const std::vector<StepRecord>& trace, const Wo
         rep.reason = QStringLiteral("ends %1 m from the nearest lit lamp (started %2 m away)")
                          .arg(m.finalLampDistanceM, 0, 'f', 3)
                          .arg(m.startLampDistanceM, 0, 'f', 3);
+    } else if (m.extentM < rules.circlingExtentM && m.totalTurnRad > 4 * M_PI) {
+        rep.behaviour = Behaviour::Circling;
+        rep.reason = QStringLiteral("keeps within %1 m while turning %2 times")
+                         .arg(m.extentM, 0, 'f', 3)
+                         .arg(m.totalTurnRad / (2 * M_PI), 0, 'f', 1);
     } else if (m.nearWallFraction >= rules.wallFraction && m.alongWallM >= rules.wallAlongM) {
         rep.behaviour = Behaviour::WallFollowing;
         rep.reason = QStringLiteral("%1% of moving time within %2 mm of a wall, %3 m along walls")
                          .arg(100 * m.nearWallFraction, 0, 'f', 1)
                          .arg(rules.nearWallM * 1000, 0, 'f', 0)
                          .arg(m.alongWallM, 0, 'f', 2);
-    } else if (m.extentM < rules.circlingExtentM && m.totalTurnRad > 4 * M_PI) {
-        rep.behaviour = Behaviour::Circling;
-        rep.reason = QStringLiteral("keeps within %1 m while turning %2 times")
-                         .arg(m.extentM, 0, 'f', 3)
-                         .arg(m.totalTurnRad / (2 * M_PI), 0, 'f', 1);
     } else {
         rep.behaviour = Behaviour::Other;
         rep.reason = QStringLiteral("no rule matched");

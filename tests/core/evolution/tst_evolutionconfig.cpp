@@ -56,7 +56,7 @@ void TestEvolutionConfig::defaultsAreThePapers() {
                                                                   1.0, 1.0}));
 
     const EvaluationParams& e = c.evaluation;
-    QCOMPARE(e.steps, 3000);
+    QCOMPARE(e.steps, 2000);
     QCOMPARE(e.trials, 1);
     QVERIFY(e.startPoses == StartPoses::WorldDefault);
     // IR: the sides (0, 5) +0.002, front (2, 3) and back (6, 7) -0.002, diagonals (1, 4)
@@ -71,7 +71,7 @@ void TestEvolutionConfig::defaultsAreThePapers() {
     QVERIFY(e.sensorNoise);
     QVERIFY(e.motorNoise);
     QCOMPARE(e.contact, ContactModel::KSim);  // Michel's KSim rule (docs/robot-model.md)
-    QCOMPARE(e.contactCoefficient, -10.0);    // k_c per step in contact
+    QCOMPARE(e.contactCoefficient, -5.0);    // k_c per step in contact
     QVERIFY(!e.ksimSaturation);
 }
 
@@ -98,7 +98,7 @@ void TestEvolutionConfig::defaultConfigurationHash() {
     // print it (docs/reproduction.md quotes it). An intentional change of the defaults must
     // update this literal, docs/evolution.md and docs/reproduction.md in the same commit; an
     // unintended one fails here.
-    QCOMPARE(configHashString(EvolutionConfig{}), QStringLiteral("5079c77c5b4da37b"));
+    QCOMPARE(configHashString(EvolutionConfig{}), QStringLiteral("22b3d94cc7d58b00"));
 }
 
 void TestEvolutionConfig::roundTripIsExact() {

@@ -46,6 +46,20 @@ private slots:
         QCOMPARE(toString(r.behaviour), toString(Behaviour::Circling));
         QVERIFY(r.measures.totalTurnRad > 8 * M_PI);
     }
+    void circlingBesideAWallIsCircling() {
+        // A loop of 10 cm radius in the lower right corner, grazing both walls (what four of
+        // the evolved "followers" did): near a wall half the time and metres "along" it, but
+        // it never goes anywhere.
+        const auto rows = path(10000, [](double t) {
+            const double a = 2 * M_PI * t / 6.0;
+            return Pose{0.87 + 0.1 * std::cos(a), 0.13 + 0.1 * std::sin(a), a + M_PI / 2};
+        });
+        const auto r = classifyBehaviour(rows, square());
+        QVERIFY2(r.measures.nearWallFraction >= 0.45,
+                 qPrintable(QString::number(r.measures.nearWallFraction)));
+        QVERIFY(r.measures.alongWallM >= 1.0);
+        QCOMPARE(toString(r.behaviour), toString(Behaviour::Circling));
+    }
     void wallFollowingAlongTheBorder() {
         // Round the square 4 cm from the border (body gap 12.5 mm) at 5 cm/s.
         const double inset = 0.04, side = 1.0 - 2 * inset, perimeter = 4 * side;
