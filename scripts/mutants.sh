@@ -87,7 +87,7 @@ what[ksim-never-front]='KSim contacts: every hit is treated as a side hit (a hea
 
 mutant friction-ignored core/robot/FrictionContact.cpp \
     'std::max(0.0, slide - frictionCoefficient * stopped) / slide' \
-    'std::max(0.0, slide - 0.0 * stopped) / slide' 'tst_contactmodel tst_fastpath'
+    'std::max(0.0, slide - 0.0 * frictionCoefficient * stopped) / slide' 'tst_contactmodel tst_fastpath'
 what[friction-ignored]='friction contacts slide freely (the coefficient is not applied)'
 
 mutant contact-term-dropped core/evolution/Fitness.cpp \
