@@ -88,7 +88,8 @@ Network benchNetwork(int neurons, std::uint64_t seed) {
         }
     }
     // The avoider's sensors also feed the interneurons, so those fire with the robot's world.
-    for (int s : {free, left, right, front}) synapse(s, inters[rng.bounded(inters.size())], 16.0, 1);
+    for (int s : {free, left, right, front})
+        synapse(s, inters[rng.bounded(inters.size())], 16.0, 1);
     return net;
 }
 

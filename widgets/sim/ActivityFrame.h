@@ -6,9 +6,9 @@
 #include <utility>
 #include <vector>
 
+#include "sim/Simulation.h"
 #include "types/SensorFrame.h"
 #include "types/WheelSpeeds.h"
-#include "sim/Simulation.h"
 
 namespace arbib {
 

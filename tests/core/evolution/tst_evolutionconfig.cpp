@@ -71,7 +71,7 @@ void TestEvolutionConfig::defaultsAreThePapers() {
     QVERIFY(e.sensorNoise);
     QVERIFY(e.motorNoise);
     QCOMPARE(e.contact, ContactModel::KSim);  // Michel's KSim rule (docs/robot-model.md)
-    QCOMPARE(e.contactCoefficient, -5.0);    // k_c per step in contact
+    QCOMPARE(e.contactCoefficient, -5.0);     // k_c per step in contact
     QVERIFY(!e.ksimSaturation);
 }
 

@@ -348,7 +348,8 @@ private slots:
             double sum = 0.0;
             for (std::size_t t = 0; t < starts.size(); ++t) {
                 const SimulationParams p = evaluationSimulationParams(e, Rng::derive(99, t));
-                sum += runTrial(w, net, p, starts[t], e.steps).scaledValue(e.k, e.contactCoefficient);
+                sum +=
+                    runTrial(w, net, p, starts[t], e.steps).scaledValue(e.k, e.contactCoefficient);
             }
             const double reference = sum / static_cast<double>(starts.size());
             QCOMPARE(evaluator.evaluate(net, starts, 99), reference);
