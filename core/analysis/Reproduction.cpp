@@ -255,6 +255,15 @@ QString robustnessBehaviour(const ReproductionRunResult& r, std::size_t i) {
     return i < r.robustness.size() ? toString(r.robustness[i].behaviour) : QString();
 }
 
+/// The run's Khepera II trial (the last of robustnessTrials()), or null when it has none.
+const RobustnessTrial* kheperaIITrial(const ReproductionRunResult& r) {
+    for (const RobustnessTrial& t : r.robustness) {
+        if (t.kheperaII)
+            return &t;
+    }
+    return nullptr;
+}
+
 /// Starts (the world's and the four of robustnessTrials()) from which the run shows `target`.
 int startsKept(const ReproductionRunResult& r, Behaviour target) {
     int kept = r.report.behaviour == target ? 1 : 0;
@@ -275,6 +284,7 @@ void writeSummary(const QString& outDir, const EvolutionConfig& config, const Wo
     QString csv = summaryCsvHeader() + QLatin1Char('\n');
     for (const ReproductionRunResult& r : results) {
         const BehaviourMeasures& m = r.report.measures;
+        const RobustnessTrial* k2 = kheperaIITrial(r);
         csv += QStringList{QString::number(r.run),
                            QString::number(r.seed),
                            exact(r.bestFitness),
@@ -298,9 +308,8 @@ void writeSummary(const QString& outDir, const EvolutionConfig& config, const Wo
                            robustnessBehaviour(r, 2),
                            robustnessBehaviour(r, 3),
                            QString::number(startsKept(r, target)),
-                           robustnessBehaviour(r, 4),
-                           r.robustness.size() > 4 ? exact(r.robustness[4].collisionFraction)
-                                                   : QString()}
+                           k2 ? toString(k2->behaviour) : QString(),
+                           k2 ? exact(k2->collisionFraction) : QString()}
                    .join(QLatin1Char(',')) +
                QLatin1Char('\n');
     }
@@ -338,7 +347,8 @@ void writeSummary(const QString& outDir, const EvolutionConfig& config, const Wo
     for (const auto& r : results) {
         if (startsKept(r, target) == 5)
             ++allStarts;
-        if (r.robustness.size() > 4 && r.robustness[4].behaviour == target)
+        const RobustnessTrial* k2 = kheperaIITrial(r);
+        if (k2 != nullptr && k2->behaviour == target)
             ++underKheperaII;
         if (r.report.behaviour == target && r.report.measures.collisionFraction <= 0.02)
             ++lowContact;
@@ -392,15 +402,15 @@ void writeSummary(const QString& outDir, const EvolutionConfig& config, const Wo
         "upper right | starts kept | Khepera II | Khepera II collisions |\n"
         "|---|---|---|---|---|---|---|---|---|\n");
     for (const auto& r : results) {
+        const RobustnessTrial* k2 = kheperaIITrial(r);
         md += QStringLiteral("| %1 | %2 | %3 | %4 | %5 | %6 | %7 of 5 | %8 | %9 |\n")
                   .arg(r.run)
                   .arg(toString(r.report.behaviour), robustnessBehaviour(r, 0),
                        robustnessBehaviour(r, 1), robustnessBehaviour(r, 2),
                        robustnessBehaviour(r, 3))
                   .arg(startsKept(r, target))
-                  .arg(robustnessBehaviour(r, 4), r.robustness.size() > 4
-                                                      ? num(r.robustness[4].collisionFraction, 2)
-                                                      : QString());
+                  .arg(k2 ? toString(k2->behaviour) : QString(),
+                       k2 ? num(k2->collisionFraction, 2) : QString());
     }
     const EvaluationParams& e = config.evaluation;
     QStringList k;
