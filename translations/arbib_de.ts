@@ -1175,6 +1175,10 @@
         <source>file is %1 bytes, larger than the %2-byte limit</source>
         <translation>die Datei hat %1 Bytes, mehr als die Grenze von %2 Bytes</translation>
     </message>
+    <message>
+        <source>cannot remove this left-over temporary file</source>
+        <translation>diese von einem abgebrochenen Schreibvorgang übrig gebliebene temporäre Datei kann nicht entfernt werden</translation>
+    </message>
 </context>
 <context>
     <name>arbib::GenerationListModel</name>

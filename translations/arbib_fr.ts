@@ -1175,6 +1175,10 @@
         <source>file is %1 bytes, larger than the %2-byte limit</source>
         <translation>le fichier fait %1 octets, plus que la limite de %2 octets</translation>
     </message>
+    <message>
+        <source>cannot remove this left-over temporary file</source>
+        <translation>impossible de supprimer ce fichier temporaire resté d’une écriture interrompue</translation>
+    </message>
 </context>
 <context>
     <name>arbib::GenerationListModel</name>

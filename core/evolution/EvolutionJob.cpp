@@ -84,6 +84,7 @@ void prepareJob(const EvolutionConfig& config, const EvolutionJobOptions& option
                                                      "job to resume"));
             }
             const EvolutionConfig stored = readEvolutionConfigFile(configPath);
+            removeStaleTemporaries(options.outDir, {QStringLiteral("config.json")});
             if (stored != config) {
                 throw InputError(
                     configPath,
@@ -212,6 +213,12 @@ JobOutcome runEvolutionJob(const EvolutionConfig& config, const World& world,
         if (!QDir().mkpath(runDir)) {
             throw InputError(runDir, QCoreApplication::translate("arbib::EvolutionJob",
                                                                  "cannot create the directory"));
+        }
+        if (options.resume) {
+            // A job killed in the middle of an atomic write leaves its temporary behind.
+            removeStaleTemporaries(runDir, {QStringLiteral("stats.csv"),
+                                            QStringLiteral("checkpoint.json"),
+                                            QStringLiteral("best-gen-*.json")});
         }
         const QString statsPath = QDir(runDir).filePath(QStringLiteral("stats.csv"));
         const QString checkpointPath = QDir(runDir).filePath(QStringLiteral("checkpoint.json"));

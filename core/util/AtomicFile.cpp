@@ -1,7 +1,9 @@
 #include "util/AtomicFile.h"
 
 #include <QCoreApplication>
+#include <QDir>
 #include <QFile>
+#include <QRegularExpression>
 #include <QSaveFile>
 
 #include "util/InputError.h"
@@ -26,6 +28,27 @@ void writeFileAtomically(const QString& path, const QByteArray& data) {
                          QCoreApplication::translate("arbib::Files", "could not be saved: %1")
                              .arg(file.errorString()));
     }
+}
+
+int removeStaleTemporaries(const QString& dir, const QStringList& names) {
+    QStringList templates;
+    for (const QString& name : names)
+        templates << name + QStringLiteral(".??????");
+    const QDir d(dir);
+    static const QRegularExpression suffix(QStringLiteral("\\.[A-Za-z0-9]{6}$"));
+    int removed = 0;
+    for (const QString& entry : d.entryList(templates, QDir::Files | QDir::Hidden)) {
+        const QString target = entry.left(entry.size() - 7);
+        if (!suffix.match(entry).hasMatch() || !QDir::match(names, target))
+            continue;
+        if (!QFile::remove(d.filePath(entry))) {
+            throw InputError(d.filePath(entry),
+                             QCoreApplication::translate(
+                                 "arbib::Files", "cannot remove this left-over temporary file"));
+        }
+        ++removed;
+    }
+    return removed;
 }
 
 QByteArray readWholeFile(const QString& path, qint64 maxBytes) {

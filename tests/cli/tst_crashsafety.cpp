@@ -264,6 +264,38 @@ private slots:
         QCOMPARE(snapshot(out), before);
     }
 
+    void resumeRemovesTemporariesOfAKilledWrite() {
+        // A kill between linking an atomic write's new content and renaming it over the target
+        // leaves TARGET.XXXXXX behind (seen once in CI: one file too many after the resume).
+        // Planted here into a finished job: the resume removes them and nothing else.
+        const QString out = tmp_.filePath(QStringLiteral("stale-temporaries"));
+        QVERIFY(copyTree(tmp_.filePath(QStringLiteral("reference")), out) >= 4);
+        const QMap<QString, QByteArray> before = snapshot(out);
+        const QStringList stale{QStringLiteral("config.json.QwErT1"),
+                                QStringLiteral("run-00/checkpoint.json.Ab12Cd"),
+                                QStringLiteral("run-00/stats.csv.zz9ZZ9"),
+                                QStringLiteral("run-01/best-gen-003.json.x9Y8z7")};
+        const QStringList kept{QStringLiteral("notes.txt"), QStringLiteral("run-00/notes.txt"),
+                               QStringLiteral("run-00/stats.csv.bak"),
+                               QStringLiteral("run-01/other.json.Ab12Cd")};
+        for (const QString& name : stale + kept) {
+            QFile f(out + QLatin1Char('/') + name);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write("half-written");
+        }
+        QString err;
+        int rc = -1;
+        const QString wrong = resumeProblems(config_, out, &rc, &err);
+        QVERIFY2(rc == 0, qPrintable(err));
+        QVERIFY2(wrong.isEmpty(), qPrintable(wrong));
+        for (const QString& name : stale)
+            QVERIFY2(!QFileInfo::exists(out + QLatin1Char('/') + name), qPrintable(name));
+        QMap<QString, QByteArray> after = snapshot(out);
+        for (const QString& name : kept)
+            QCOMPARE(after.take(name), QByteArray("half-written"));
+        QCOMPARE(after, before);
+    }
+
     void existingOutputIsRefused() {
         const QString out = tmp_.filePath(QStringLiteral("reference"));
         const QMap<QString, QByteArray> before = snapshot(out);
