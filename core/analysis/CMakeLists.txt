@@ -1,6 +1,5 @@
 target_sources(arbib-core PRIVATE
   BaldwinExperiment.cpp BaldwinExperiment.h
   MannWhitney.cpp MannWhitney.h
-  Pruning.cpp Pruning.h
   Reproduction.cpp Reproduction.h
 )

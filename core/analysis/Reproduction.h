@@ -7,7 +7,7 @@
 // Layout (docs/reproduction.md):
 //   DIR/evolution/...            the evolution job, exactly as `arbib evolve` writes it
 //   DIR/runs/run-XX/best.json    the run's final best network (arbib-network)
-//   DIR/runs/run-XX/pruned.json  the same, pruned (analysis/Pruning.h)
+//   DIR/runs/run-XX/pruned.json  the same, pruned (network/Pruning.h)
 //   DIR/runs/run-XX/trace.csv    the test run's trace and spikes (sim/TraceIO.h)
 //   DIR/runs/run-XX/spikes.csv
 //   DIR/summary.csv, DIR/summary.md
@@ -19,7 +19,7 @@
 #include <functional>
 #include <vector>
 
-#include "analysis/Pruning.h"
+#include "network/Pruning.h"
 #include "evolution/EvolutionConfig.h"
 #include "evolution/EvolutionJob.h"
 #include "network/Network.h"

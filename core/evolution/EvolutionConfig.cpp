@@ -156,6 +156,7 @@ bool EvolutionConfig::operator==(const EvolutionConfig& o) const {
     return populationSize == o.populationSize && generations == o.generations && runs == o.runs &&
            seed == o.seed && world == o.world && eliteCount == o.eliteCount &&
            selection == o.selection && selectionPressure == o.selectionPressure &&
+           sizePenalty == o.sizePenalty && redundancyPenalty == o.redundancyPenalty &&
            crossoverProbability == o.crossoverProbability &&
            mutationProbability == o.mutationProbability && mutationAttempts == o.mutationAttempts &&
            weightPerturbationProbability == o.weightPerturbationProbability &&
@@ -228,6 +229,10 @@ QJsonObject evolutionConfigToJson(const EvolutionConfig& c) {
         root.insert(QStringLiteral("selection"), toString(c.selection));
     if (c.selection == SelectionScaling::Rank)
         root.insert(QStringLiteral("selection_pressure"), c.selectionPressure);
+    if (c.sizePenalty != 0.0)
+        root.insert(QStringLiteral("size_penalty"), c.sizePenalty);
+    if (c.redundancyPenalty != 0.0)
+        root.insert(QStringLiteral("redundancy_penalty"), c.redundancyPenalty);
     root.insert(QStringLiteral("crossover_probability"), c.crossoverProbability);
     root.insert(QStringLiteral("mutation_probability"), c.mutationProbability);
     root.insert(QStringLiteral("mutation_attempts"), c.mutationAttempts);
@@ -257,7 +262,7 @@ EvolutionConfig evolutionConfigFromJson(const QJsonObject& root, const QString& 
     refuseUnknown(
         r, root, QString(),
         {"format", "version", "population", "generations", "runs", "seed", "world", "elite_count",
-         "selection", "selection_pressure",
+         "selection", "selection_pressure", "size_penalty", "redundancy_penalty",
          "crossover_probability", "mutation_probability", "mutation_attempts",
          "weight_perturbation_probability", "weight_perturbation_sd_mv", "initial_operators_min",
          "initial_operators_max", "operators", "evaluation", "learning_operators"});
@@ -299,6 +304,9 @@ EvolutionConfig evolutionConfigFromJson(const QJsonObject& root, const QString& 
         r.fail(QStringLiteral("selection_pressure"),
                QCoreApplication::translate("arbib::EvolutionConfig",
                                            "used only with \"selection\": \"rank\""));
+    c.sizePenalty = r.number(root, p, QStringLiteral("size_penalty"), 0.0, 1.0, d.sizePenalty);
+    c.redundancyPenalty = r.number(root, p, QStringLiteral("redundancy_penalty"), 0.0, 1.0,
+                                   d.redundancyPenalty);
     c.crossoverProbability = r.number(root, p, QStringLiteral("crossover_probability"), 0.0, 1.0,
                                       d.crossoverProbability);
     c.mutationProbability =

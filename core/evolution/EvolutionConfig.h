@@ -186,6 +186,14 @@ struct EvolutionConfig {
     /// selectionPressure only with Rank (hashes of earlier files hold).
     SelectionScaling selection = SelectionScaling::Shift;
     double selectionPressure = 2.0;  ///< Rank: expected offspring of the best, in [1, 2]
+    /// Parsimony pressure: selection (not elitism, not the reported a_j) ranks or scales
+    /// a_j - sizePenalty * (non-motor neurons). Fitness units per neuron; written only when
+    /// not 0 (hashes of earlier files hold).
+    double sizePenalty = 0.0;
+    /// The same, per redundant neuron only (one that pruning removes, network/Pruning.h:
+    /// reached by no source or reaching no motor neuron), so that the neurons the behaviour
+    /// uses cost nothing. Written only when not 0.
+    double redundancyPenalty = 0.0;
     double crossoverProbability = 0.7;  ///< per pair of SUS-selected parents
     /// Each child gets mutationAttempts chances, each taken with mutationProbability, to
     /// undergo one constructive function drawn by OperatorParams::weights.

@@ -12,6 +12,7 @@
 #include "evolution/GenomeOperators.h"
 #include "evolution/PopulationEvaluator.h"
 #include "evolution/SusSelection.h"
+#include "network/Pruning.h"
 
 #ifndef ARBIB_EVOLUTION_VERSION
 #define ARBIB_EVOLUTION_VERSION "unknown"
@@ -167,7 +168,16 @@ void EvolutionRun::mutate(Network& child) {
     }
 }
 
-std::vector<double> EvolutionRun::selectionFitness(const std::vector<double>& a) const {
+std::vector<double> EvolutionRun::selectionFitness() const {
+    std::vector<double> a = scores_;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        if (config_.sizePenalty != 0.0)
+            a[i] -= config_.sizePenalty * population_[i].nonMotorNeuronCount();
+        if (config_.redundancyPenalty != 0.0) {
+            a[i] -= config_.redundancyPenalty *
+                    static_cast<double>(pruneNetwork(population_[i]).removed.size());
+        }
+    }
     switch (config_.selection) {
         case SelectionScaling::Rank:
             return SusSelection::rankedFitness(a, config_.selectionPressure);
@@ -194,7 +204,7 @@ std::vector<Network> EvolutionRun::nextPopulation() {
     }
 
     const std::vector<int> pool = SusSelection::select(
-        selectionFitness(scores_), static_cast<int>(p - next.size()), rng_);
+        selectionFitness(), static_cast<int>(p - next.size()), rng_);
     auto parent = [this, &pool](std::size_t i) -> const Network& {
         return population_[static_cast<std::size_t>(pool[i])];
     };

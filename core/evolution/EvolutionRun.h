@@ -106,8 +106,9 @@ private:
     bool learns() const { return config_.evaluation.learning != LearningMode::Off; }
     std::vector<Network> initialPopulation();
     std::vector<Network> nextPopulation();
-    /// F_j for SUS from a_j by config_.selection.
-    std::vector<double> selectionFitness(const std::vector<double>& a) const;
+    /// F_j for SUS from the population's a_j (less config_.sizePenalty per non-motor neuron
+    /// and config_.redundancyPenalty per redundant one) by config_.selection.
+    std::vector<double> selectionFitness() const;
     void mutate(Network& child);
     /// Scores `pop`; under Lamarckian learning also writes the learned efficacies back into it.
     bool evaluate(std::vector<Network>& pop, int generation, std::vector<double>& scores);

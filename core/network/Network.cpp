@@ -341,6 +341,12 @@ std::vector<QString> Network::validate() const {
     return problems;
 }
 
+int Network::nonMotorNeuronCount() const {
+    return static_cast<int>(std::count_if(neurons_.begin(), neurons_.end(), [](const Neuron& n) {
+        return n.kind != NeuronKind::Motor;
+    }));
+}
+
 bool Network::learns() const {
     return std::any_of(synapses_.begin(), synapses_.end(),
                        [](const Synapse& s) { return s.plastic.has_value(); });

@@ -166,6 +166,8 @@ public:
     std::vector<QString> validate() const;
     /// Whether any synapse is plastic (the network learns; its file is version 2).
     bool learns() const;
+    /// Neurons that are not motor neurons (the size the paper and docs/evolution.md count).
+    int nonMotorNeuronCount() const;
 
     bool operator==(const Network& other) const;
     bool operator!=(const Network& other) const { return !(*this == other); }

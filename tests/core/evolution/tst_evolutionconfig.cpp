@@ -116,6 +116,8 @@ void TestEvolutionConfig::roundTripIsExact() {
     c.evaluation.contactCount = ContactCount::Forfeit;
     c.selection = SelectionScaling::Rank;
     c.selectionPressure = 1.75;
+    c.sizePenalty = 0.0125;
+    c.redundancyPenalty = 0.03;
     c.evaluation.robot = RobotKind::EPuck;
     const QByteArray bytes = evolutionConfigBytes(c);
     const EvolutionConfig back = parseEvolutionConfig(bytes, QStringLiteral("mem"));
@@ -158,6 +160,10 @@ void TestEvolutionConfig::badInputNamesTheKey_data() {
                                     << QStringLiteral("selection_pressure");
     QTest::newRow("pressure without rank") << head + R"("selection_pressure": 1.5})"
                                            << QStringLiteral("selection_pressure");
+    QTest::newRow("size penalty") << head + R"("size_penalty": -0.01})"
+                                  << QStringLiteral("size_penalty");
+    QTest::newRow("redundancy penalty") << head + R"("redundancy_penalty": 2})"
+                                        << QStringLiteral("redundancy_penalty");
     QTest::newRow("robot") << head + R"("evaluation": {"robot": "thymio"}})"
                            << QStringLiteral("evaluation.robot");
     QTest::newRow("elites") << head + R"("population": 4, "elite_count": 4})"
@@ -195,6 +201,13 @@ void TestEvolutionConfig::hashIsStableAndSensitive() {
     QVERIFY(configHash(s) != configHash(a));
     QVERIFY(evolutionConfigBytes(s).contains("\"selection\": \"sigma\""));
     QVERIFY(!evolutionConfigBytes(s).contains("selection_pressure"));
+    // No parsimony pressure is the default and is not written either.
+    QVERIFY(!evolutionConfigBytes(a).contains("size_penalty"));
+    QVERIFY(!evolutionConfigBytes(a).contains("redundancy_penalty"));
+    EvolutionConfig sp;
+    sp.sizePenalty = 0.01;
+    QVERIFY(configHash(sp) != configHash(a));
+    QVERIFY(evolutionConfigBytes(sp).contains("\"size_penalty\": 0.01"));
 }
 
 void TestEvolutionConfig::robotKeySelectsTheBody() {

@@ -9,6 +9,7 @@
 #include "evolution/EvolutionJob.h"
 #include "evolution/EvolutionRun.h"
 #include "evolution/Fitness.h"
+#include "network/Pruning.h"
 #include "support/ResumeEvidence.h"
 #include "util/InputError.h"
 #include "world/BuiltinWorlds.h"
@@ -27,6 +28,8 @@ private slots:
     void existingDirectoryIsRefused();
     void resumingAFinishedJobEvaluatesNothing();
     void smallEvolutionImprovesFitness();
+    void sizePenaltyShrinksTheGenomes();
+    void redundancyPenaltyRemovesRedundantNeurons();
 };
 
 namespace {
@@ -298,6 +301,67 @@ void TestEvolutionRun::smallEvolutionImprovesFitness() {
           best9, mean9);
     QVERIFY(best9 > best0);
     QVERIFY(mean9 > mean0 + 0.25);
+}
+
+void TestEvolutionRun::sizePenaltyShrinksTheGenomes() {
+    // The same run with and without parsimony pressure. At 1 fitness unit per non-motor neuron
+    // (the largest allowed) size outweighs any difference of a_j in 150-step evaluations, so
+    // selection must shrink the genomes; the reported statistics stay raw a_j.
+    const World world = builtinWorld(QStringLiteral("arena"));
+    EvolutionConfig c = smallConfig();
+    c.populationSize = 20;
+    c.generations = 12;
+    c.selection = SelectionScaling::Rank;
+    auto finalStats = [&](double penalty, double& meanNeurons, double& best) {
+        EvolutionConfig k = c;
+        k.sizePenalty = penalty;
+        EvolutionRun run(k, world, 0);
+        while (!run.finished())
+            QVERIFY(run.runGeneration());
+        meanNeurons = run.lastStats().meanNeurons;
+        best = run.lastStats().best;
+        // best is the largest a_j of the last generation, unpenalised.
+        double largest = -1e300;
+        for (std::size_t i = 0; i < run.population().size(); ++i)
+            largest = std::max(largest, run.scores()[i]);
+        QCOMPARE(best, largest);
+    };
+    double free = 0, penalised = 0, bestFree = 0, bestPenalised = 0;
+    finalStats(0.0, free, bestFree);
+    finalStats(1.0, penalised, bestPenalised);
+    qInfo("mean neurons (motor included) at the last generation: %.2f free, %.2f penalised", free,
+          penalised);
+    // The four motor neurons are never removed; what is above them must at least halve.
+    QVERIFY2(penalised - 4.0 < 0.5 * (free - 4.0), qPrintable(QString::number(penalised)));
+}
+
+void TestEvolutionRun::redundancyPenaltyRemovesRedundantNeurons() {
+    // Parsimony pressure on the neurons pruning removes only: at 1 fitness unit each, the last
+    // generation must hold at most half the redundant neurons of the same run without it.
+    const World world = builtinWorld(QStringLiteral("arena"));
+    EvolutionConfig c = smallConfig();
+    c.populationSize = 20;
+    c.generations = 12;
+    c.selection = SelectionScaling::Rank;
+    auto meanRedundant = [&](double penalty) {
+        EvolutionConfig k = c;
+        k.redundancyPenalty = penalty;
+        EvolutionRun run(k, world, 0);
+        while (!run.finished()) {
+            if (!run.runGeneration())
+                return -1.0;
+        }
+        double sum = 0.0;
+        for (const Network& net : run.population())
+            sum += static_cast<double>(pruneNetwork(net).removed.size());
+        return sum / static_cast<double>(run.population().size());
+    };
+    const double free = meanRedundant(0.0);
+    const double penalised = meanRedundant(1.0);
+    qInfo("mean redundant neurons at the last generation: %.2f free, %.2f penalised", free,
+          penalised);
+    QVERIFY(free > 0.0);
+    QVERIFY2(penalised >= 0.0 && penalised <= 0.5 * free, qPrintable(QString::number(penalised)));
 }
 
 QTEST_GUILESS_MAIN(TestEvolutionRun)

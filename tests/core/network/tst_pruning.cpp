@@ -4,7 +4,7 @@
 #include <QtTest>
 #include <algorithm>
 
-#include "analysis/Pruning.h"
+#include "network/Pruning.h"
 #include "evolution/EvolutionConfig.h"
 #include "evolution/GenomeOperators.h"
 #include "network/NetworkJson.h"

@@ -1,4 +1,4 @@
-#include "analysis/Pruning.h"
+#include "network/Pruning.h"
 
 #include <algorithm>
 #include <unordered_map>
@@ -33,9 +33,7 @@ void propagate(std::vector<char>& mark, const std::vector<std::vector<int>>& edg
 }  // namespace
 
 int nonMotorNeuronCount(const Network& net) {
-    return static_cast<int>(
-        std::count_if(net.neurons().begin(), net.neurons().end(),
-                      [](const Neuron& n) { return n.kind != NeuronKind::Motor; }));
+    return net.nonMotorNeuronCount();
 }
 
 PruningResult pruneNetwork(const Network& net) {
