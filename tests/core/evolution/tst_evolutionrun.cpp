@@ -1,10 +1,12 @@
 // Whole evolutionary runs: determinism across thread counts, resume after an interruption (it
 // continues from the checkpoint and leaves the earlier generations' files alone), the output
-// directory policy, and that selection actually improves fitness.
+// directory policy, that selection actually improves fitness, and that parsimony pressure
+// shrinks the genomes.
 #include <QDir>
 #include <QFile>
 #include <QTemporaryDir>
 #include <QTest>
+#include <algorithm>
 
 #include "evolution/EvolutionJob.h"
 #include "evolution/EvolutionRun.h"
@@ -43,6 +45,29 @@ EvolutionConfig smallConfig() {
     c.evaluation.steps = 150;
     c.evaluation.trials = 2;
     return c;
+}
+
+/// The last generation of a 20 x 12 rank-selected run of smallConfig() with the given
+/// parsimony pressure.
+struct LastGeneration {
+    std::vector<Network> population;
+    std::vector<double> scores;
+    GenerationStats stats;
+};
+LastGeneration parsimonyRun(double sizePenalty, double redundancyPenalty) {
+    EvolutionConfig c = smallConfig();
+    c.populationSize = 20;
+    c.generations = 12;
+    c.selection = SelectionScaling::Rank;
+    c.sizePenalty = sizePenalty;
+    c.redundancyPenalty = redundancyPenalty;
+    const World world = builtinWorld(QStringLiteral("arena"));
+    EvolutionRun run(c, world, 0);
+    while (!run.finished()) {
+        if (!run.runGeneration())
+            return {};
+    }
+    return {run.population(), run.scores(), run.lastStats()};
 }
 
 QByteArray readFile(const QString& path) {
@@ -307,61 +332,33 @@ void TestEvolutionRun::sizePenaltyShrinksTheGenomes() {
     // The same run with and without parsimony pressure. At 1 fitness unit per non-motor neuron
     // (the largest allowed) size outweighs any difference of a_j in 150-step evaluations, so
     // selection must shrink the genomes; the reported statistics stay raw a_j.
-    const World world = builtinWorld(QStringLiteral("arena"));
-    EvolutionConfig c = smallConfig();
-    c.populationSize = 20;
-    c.generations = 12;
-    c.selection = SelectionScaling::Rank;
-    auto finalStats = [&](double penalty, double& meanNeurons, double& best) {
-        EvolutionConfig k = c;
-        k.sizePenalty = penalty;
-        EvolutionRun run(k, world, 0);
-        while (!run.finished())
-            QVERIFY(run.runGeneration());
-        meanNeurons = run.lastStats().meanNeurons;
-        best = run.lastStats().best;
-        // best is the largest a_j of the last generation, unpenalised.
-        double largest = -1e300;
-        for (std::size_t i = 0; i < run.population().size(); ++i)
-            largest = std::max(largest, run.scores()[i]);
-        QCOMPARE(best, largest);
-    };
-    double free = 0, penalised = 0, bestFree = 0, bestPenalised = 0;
-    finalStats(0.0, free, bestFree);
-    finalStats(1.0, penalised, bestPenalised);
-    qInfo("mean neurons (motor included) at the last generation: %.2f free, %.2f penalised", free,
-          penalised);
+    const LastGeneration free = parsimonyRun(0.0, 0.0);
+    const LastGeneration penalised = parsimonyRun(1.0, 0.0);
+    for (const LastGeneration* g : {&free, &penalised}) {
+        QCOMPARE(g->stats.best, *std::max_element(g->scores.begin(), g->scores.end()));
+    }
+    qInfo("mean neurons (motor included) at the last generation: %.2f free, %.2f penalised",
+          free.stats.meanNeurons, penalised.stats.meanNeurons);
     // The four motor neurons are never removed; what is above them must at least halve.
-    QVERIFY2(penalised - 4.0 < 0.5 * (free - 4.0), qPrintable(QString::number(penalised)));
+    QVERIFY2(penalised.stats.meanNeurons - 4.0 < 0.5 * (free.stats.meanNeurons - 4.0),
+             qPrintable(QString::number(penalised.stats.meanNeurons)));
 }
 
 void TestEvolutionRun::redundancyPenaltyRemovesRedundantNeurons() {
     // Parsimony pressure on the neurons pruning removes only: at 1 fitness unit each, the last
     // generation must hold at most half the redundant neurons of the same run without it.
-    const World world = builtinWorld(QStringLiteral("arena"));
-    EvolutionConfig c = smallConfig();
-    c.populationSize = 20;
-    c.generations = 12;
-    c.selection = SelectionScaling::Rank;
-    auto meanRedundant = [&](double penalty) {
-        EvolutionConfig k = c;
-        k.redundancyPenalty = penalty;
-        EvolutionRun run(k, world, 0);
-        while (!run.finished()) {
-            if (!run.runGeneration())
-                return -1.0;
-        }
+    auto meanRedundant = [](const LastGeneration& g) {
         double sum = 0.0;
-        for (const Network& net : run.population())
+        for (const Network& net : g.population)
             sum += static_cast<double>(pruneNetwork(net).removed.size());
-        return sum / static_cast<double>(run.population().size());
+        return sum / static_cast<double>(g.population.size());
     };
-    const double free = meanRedundant(0.0);
-    const double penalised = meanRedundant(1.0);
+    const double free = meanRedundant(parsimonyRun(0.0, 0.0));
+    const double penalised = meanRedundant(parsimonyRun(0.0, 1.0));
     qInfo("mean redundant neurons at the last generation: %.2f free, %.2f penalised", free,
           penalised);
     QVERIFY(free > 0.0);
-    QVERIFY2(penalised >= 0.0 && penalised <= 0.5 * free, qPrintable(QString::number(penalised)));
+    QVERIFY2(penalised <= 0.5 * free, qPrintable(QString::number(penalised)));
 }
 
 QTEST_GUILESS_MAIN(TestEvolutionRun)
