@@ -3469,9 +3469,5 @@ Ein Neuron ziehen, um es zu verschieben; Umschalt+Ziehen von einem Neuron zu ein
         <source>Baud rate of --robot (Khepera: 9600, 19200, 38400, 57600, 115200, default 38400; e-puck: default 115200).</source>
         <translation>Baudrate von --robot (Khepera: 9600, 19200, 38400, 57600, 115200, Vorgabe 38400; e-puck: Vorgabe 115200).</translation>
     </message>
-    <message>
-        <source>--robot needs serial:DEVICE or epuck-serial:DEVICE and --baud one of %1 for that robot.</source>
-        <translation>--robot braucht serial:GERÄT oder epuck-serial:GERÄT und --baud aus %1 für diesen Roboter.</translation>
-    </message>
 </context>
 </TS>

@@ -3469,9 +3469,5 @@ Glissez un neurone pour le déplacer ; Maj+glisser d’un neurone à un autre (o
         <source>Baud rate of --robot (Khepera: 9600, 19200, 38400, 57600, 115200, default 38400; e-puck: default 115200).</source>
         <translation>Débit de --robot (Khepera : 9600, 19200, 38400, 57600, 115200, 38400 par défaut ; e-puck : 115200 par défaut).</translation>
     </message>
-    <message>
-        <source>--robot needs serial:DEVICE or epuck-serial:DEVICE and --baud one of %1 for that robot.</source>
-        <translation>--robot attend serial:PÉRIPHÉRIQUE ou epuck-serial:PÉRIPHÉRIQUE et --baud parmi %1 pour ce robot.</translation>
-    </message>
 </context>
 </TS>

@@ -1,56 +1,17 @@
 #include "cli/RobotLinkOption.h"
 
 #include <QCommandLineParser>
-#include <QStringList>
 
 #include "cli/CliSupport.h"
+#include "khepera/RobotLinkSpec.h"
 #include "khepera/SerialDialect.h"
-#include "khepera/SerialLink.h"
-#include "util/InputError.h"
 
 namespace arbib::cli {
-
-RobotLinkSpec parseRobotLinkSpec(const QString& value) {
-    RobotLinkSpec spec;
-    if (value == QLatin1String("sim"))
-        return spec;
-    const struct {
-        const char* prefix;
-        RobotKind robot;
-    } kinds[] = {{"serial:", RobotKind::Khepera}, {"epuck-serial:", RobotKind::EPuck}};
-    for (const auto& k : kinds) {
-        const QString prefix = QLatin1String(k.prefix);
-        if (!value.startsWith(prefix))
-            continue;
-        if (value.size() == prefix.size()) {
-            throw InputError(QStringLiteral("--robot"),
-                             QStringLiteral("%1 needs a device, e.g. %1%2")
-                                 .arg(prefix, k.robot == RobotKind::EPuck
-                                                  ? QStringLiteral("/dev/rfcomm0")
-                                                  : QStringLiteral("/dev/ttyUSB0")));
-        }
-        spec.serial = true;
-        spec.robot = k.robot;
-        spec.device = value.mid(prefix.size());
-        return spec;
-    }
-    throw InputError(
-        QStringLiteral("--robot"),
-        QStringLiteral("expected sim, serial:DEVICE or epuck-serial:DEVICE, got '%1'").arg(value));
-}
 
 qint32 baudOption(const QCommandLineParser& p, RobotKind robot) {
     const auto baud = static_cast<qint32>(
         intOption(p, QStringLiteral("baud"), 1, 4000000, SerialDialect(robot).defaultBaud()));
-    if (!SerialLink::isSupportedBaudRate(baud, robot)) {
-        QStringList rates;
-        for (const qint32 b : SerialLink::supportedBaudRates(robot)) rates << QString::number(b);
-        const QString name = SerialDialect(robot).robotName();
-        throw InputError(QStringLiteral("--baud"),
-                         QStringLiteral("expected %1 for the %2, got '%3'")
-                             .arg(rates.join(QStringLiteral(", ")), name)
-                             .arg(baud));
-    }
+    checkBaudRate(baud, robot);
     return baud;
 }
 

@@ -8,6 +8,7 @@
 #include "cli/CliSupport.h"
 #include "cli/Commands.h"
 #include "cli/RobotLinkOption.h"
+#include "khepera/RobotLinkSpec.h"
 #include "cli/SignalWatcher.h"
 #include "khepera/ControlLoop.h"
 #include "khepera/SerialLink.h"

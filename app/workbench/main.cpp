@@ -24,6 +24,7 @@
 #include <cstdio>
 
 #include "cli/SignalWatcher.h"
+#include "khepera/RobotLinkSpec.h"
 #include "khepera/RobotMapping.h"
 #include "khepera/SerialDialect.h"
 #include "common/LatencyProbe.h"
@@ -181,29 +182,28 @@ int main(int argc, char* argv[]) {
     parser.process(app);
     arbib::RobotConnectionSettings robot;
     if (parser.isSet(options.robot)) {
-        const QString spec = parser.value(options.robot);
-        const QString epuckPrefix = QStringLiteral("epuck-serial:");
-        if (spec.startsWith(epuckPrefix)) {
-            robot.robot = arbib::RobotKind::EPuck;
-            robot.device = spec.mid(epuckPrefix.size());
-        } else {
-            robot.device = spec.startsWith(QStringLiteral("serial:")) ? spec.mid(7) : spec;
-        }
-        robot.baudRate = parser.isSet(options.baud)
-                             ? parser.value(options.baud).toInt()
-                             : arbib::SerialDialect(robot.robot).defaultBaud();
-        robot.maxSpeedUnits = arbib::MotorMapping::forRobot(robot.robot).maxUnits;
-        if (robot.device.isEmpty() ||
-            !arbib::SerialLink::isSupportedBaudRate(robot.baudRate, robot.robot)) {
-            QStringList rates;
-            for (const qint32 b : arbib::SerialLink::supportedBaudRates(robot.robot))
-                rates << QString::number(b);
-            std::fprintf(stderr, "%s\n",
-                         qPrintable(QApplication::translate(
-                                        "main",
-                                        "--robot needs serial:DEVICE or epuck-serial:DEVICE and "
-                                        "--baud one of %1 for that robot.")
-                                        .arg(rates.join(QStringLiteral(", ")))));
+        // The same parser as `arbib run --robot`; a bare device is a Khepera, `sim` the
+        // simulated robot the window starts with anyway.
+        try {
+            const arbib::RobotLinkSpec spec =
+                arbib::parseRobotLinkSpec(parser.value(options.robot), true);
+            robot.robot = spec.robot;
+            robot.device = spec.device;
+            robot.baudRate = arbib::SerialDialect(robot.robot).defaultBaud();
+            if (parser.isSet(options.baud)) {
+                bool number = false;
+                robot.baudRate = parser.value(options.baud).toInt(&number);
+                if (!number) {
+                    throw arbib::InputError(
+                        QStringLiteral("--baud"),
+                        QStringLiteral("expected a number, got '%1'").arg(parser.value(options.baud)));
+                }
+            }
+            if (spec.serial)
+                arbib::checkBaudRate(robot.baudRate, robot.robot);
+            robot.maxSpeedUnits = arbib::MotorMapping::forRobot(robot.robot).maxUnits;
+        } catch (const arbib::InputError& e) {
+            std::fprintf(stderr, "arbib-workbench: %s\n", qPrintable(e.message()));
             return 2;
         }
     }

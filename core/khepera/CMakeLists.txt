@@ -9,6 +9,7 @@ target_sources(arbib-core PRIVATE
   Protocol.cpp Protocol.h
   PseudoTerminal.cpp PseudoTerminal.h
   RobotLink.cpp RobotLink.h
+  RobotLinkSpec.cpp RobotLinkSpec.h
   RobotMapping.cpp RobotMapping.h
   SerialDialect.cpp SerialDialect.h
   SerialLink.cpp SerialLink.h

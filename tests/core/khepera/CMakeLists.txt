@@ -2,6 +2,7 @@
 arbib_add_test(tst_protocol tst_protocol.cpp arbib-core)
 arbib_add_test(tst_epuckprotocol tst_epuckprotocol.cpp arbib-core)
 arbib_add_test(tst_robotmapping tst_robotmapping.cpp arbib-core)
+arbib_add_test(tst_robotlinkspec tst_robotlinkspec.cpp arbib-core)
 arbib_add_test(tst_calibrationfit tst_calibrationfit.cpp arbib-core)
 arbib_add_test(tst_seriallink tst_seriallink.cpp arbib-core)
 # End to end through the `arbib` executable (emulate + run as processes).

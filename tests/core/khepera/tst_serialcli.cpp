@@ -216,6 +216,35 @@ private slots:
         QVERIFY2(c.stdErr.contains(QStringLiteral("cannot open /nonexistent/tty")),
                  qPrintable(c.stdErr));
     }
+
+    void badWorkbenchRobotOptionsAreInputErrors() {
+        // The workbench parses --robot as `arbib run` does (a bare device is a Khepera there):
+        // exit 2 and the problem on stderr, before any window.
+        const struct {
+            QStringList args;
+            const char* says;
+        } cases[] = {
+            {{QStringLiteral("--robot"), QStringLiteral("serial:")}, "serial:/dev/ttyUSB0"},
+            {{QStringLiteral("--robot"), QStringLiteral("usb:/dev/x")}, "expected sim"},
+            {{QStringLiteral("--robot"), QStringLiteral("epuck-serial:/tmp/x"),
+              QStringLiteral("--baud"), QStringLiteral("38400")},
+             "for the e-puck"},
+            {{QStringLiteral("--robot"), QStringLiteral("/tmp/x"), QStringLiteral("--baud"),
+              QStringLiteral("fast")},
+             "expected a number"},
+        };
+        for (const auto& c : cases) {
+            QProcess wb;
+            QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+            env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+            wb.setProcessEnvironment(env);
+            wb.start(QStringLiteral(ARBIB_WORKBENCH), c.args);
+            QVERIFY(wb.waitForFinished(10000));
+            const QString err = QString::fromUtf8(wb.readAllStandardError());
+            QCOMPARE(wb.exitCode(), 2);
+            QVERIFY2(err.contains(QLatin1String(c.says)), qPrintable(err));
+        }
+    }
 };
 
 QTEST_GUILESS_MAIN(TestSerialCli)
