@@ -159,7 +159,8 @@ void EvolutionRun::mutate(Network& child) {
             operators_.applyRandom(child, rng_);
     }
     operators_.perturbWeights(child, rng_, config_.weightPerturbationProbability,
-                              config_.weightPerturbationSdMv);
+                              config_.weightPerturbationSdMv,
+                              config_.learningOperators.facilitationMaxMv);
     if (learns()) {
         for (int k = 0; k < config_.mutationAttempts; ++k) {
             if (rng_.bernoulli(config_.learningOperators.mutationProbability))

@@ -254,7 +254,8 @@ GenomeOperator GenomeOperators::applyRandom(Network& net, Rng& rng, bool constru
     return op;
 }
 
-int GenomeOperators::perturbWeights(Network& net, Rng& rng, double probability, double sdMv) const {
+int GenomeOperators::perturbWeights(Network& net, Rng& rng, double probability, double sdMv,
+                                    double facilitationMaxMv) const {
     if (probability <= 0.0)
         return 0;
     int changed = 0;
@@ -268,6 +269,7 @@ int GenomeOperators::perturbWeights(Network& net, Rng& rng, double probability, 
             hi = std::min(hi, s->plastic->maxMv);
         } else if (s->postSynapse) {  // a facilitation is never negative
             lo = 0.0;
+            hi = std::min(hi, std::max(facilitationMaxMv, 1e-3));
         }
         s->weightMv = std::clamp(s->weightMv + rng.normal(0.0, sdMv), std::min(lo, hi), hi);
         ++changed;

@@ -77,8 +77,11 @@ public:
     GenomeOperator applyRandom(Network& net, Rng& rng, bool constructiveOnly = false) const;
 
     /// The optional weight perturbation: each synapse, with probability `probability`, gets
-    /// N(0, sdMv) added, clamped to +-weightMaxMv. Returns the number of synapses changed.
-    int perturbWeights(Network& net, Rng& rng, double probability, double sdMv) const;
+    /// N(0, sdMv) added, clamped to +-weightMaxMv; a plastic synapse's to its efficacy bounds,
+    /// a facilitatory synapse's to [0, facilitationMaxMv] (the learning operators' bound, so
+    /// that the two operators agree). Returns the number of synapses changed.
+    int perturbWeights(Network& net, Rng& rng, double probability, double sdMv,
+                       double facilitationMaxMv) const;
 
     /// A random synapse weight and delay from the documented ranges.
     double randomWeight(Rng& rng) const;

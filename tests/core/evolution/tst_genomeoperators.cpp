@@ -273,11 +273,11 @@ void TestGenomeOperators::weightPerturbationStaysInRange() {
     Rng rng(12);
     Network net = grown(ops, rng, 10);
     const Network before = net;
-    const int changed = ops.perturbWeights(net, rng, 1.0, 50.0);
+    const int changed = ops.perturbWeights(net, rng, 1.0, 50.0, 3.0);
     QCOMPARE(changed, static_cast<int>(net.synapses().size()));
     verifyGenome(net, ops.params());
     QVERIFY(net != before || net.synapses().empty());
-    QCOMPARE(ops.perturbWeights(net, rng, 0.0, 50.0), 0);
+    QCOMPARE(ops.perturbWeights(net, rng, 0.0, 50.0, 3.0), 0);
 }
 
 QTEST_GUILESS_MAIN(TestGenomeOperators)

@@ -67,7 +67,7 @@ void TestLearningEvolution::operatorsKeepNetworksValid() {
         } else if (u < 0.8) {
             learning.applyRandom(net, rng);
         } else if (u < 0.9) {
-            ops.perturbWeights(net, rng, 0.3, 5.0);
+            ops.perturbWeights(net, rng, 0.3, 5.0, LearningOperatorParams{}.facilitationMaxMv);
         } else {
             Network& other = pop[static_cast<std::size_t>(rng.uniformInt(0, 19))];
             auto children = crossover(net, other, rng, caps);
@@ -78,6 +78,14 @@ void TestLearningEvolution::operatorsKeepNetworksValid() {
         const std::vector<QString> problems = net.validate();
         if (!problems.empty())
             QFAIL(qPrintable(QStringLiteral("application %1: %2").arg(i).arg(problems.front())));
+        // Every operator, the weight perturbation included, keeps a facilitation within the
+        // learning operators' [0, facilitation_max_mv].
+        for (const Synapse& syn : net.synapses()) {
+            if (syn.postSynapse && !(syn.weightMv >= 0.0 && syn.weightMv <= 3.0))
+                QFAIL(qPrintable(QStringLiteral("application %1: facilitation %2 mV")
+                                     .arg(i)
+                                     .arg(syn.weightMv)));
+        }
         // Every network written reads back as itself.
         if (i % 500 == 0)
             QVERIFY(parseNetwork(networkToJson(net), QStringLiteral("genome")) == net);
