@@ -74,7 +74,8 @@ bool OperatorParams::operator==(const OperatorParams& o) const {
     return constraintProbability == o.constraintProbability && weightMinMv == o.weightMinMv &&
            weightMaxMv == o.weightMaxMv && excitatoryProbability == o.excitatoryProbability &&
            delayMinSteps == o.delayMinSteps && delayMaxSteps == o.delayMaxSteps &&
-           maxNeurons == o.maxNeurons && maxSynapses == o.maxSynapses && weights == o.weights;
+           maxNeurons == o.maxNeurons && maxSynapses == o.maxSynapses && weights == o.weights &&
+           removeOrphans == o.removeOrphans;
 }
 
 std::array<double, 20> obstacleAvoidanceCoefficients() {
@@ -182,6 +183,8 @@ QJsonObject evolutionConfigToJson(const EvolutionConfig& c) {
     ops.insert(QStringLiteral("max_neurons"), c.operators.maxNeurons);
     ops.insert(QStringLiteral("max_synapses"), c.operators.maxSynapses);
     ops.insert(QStringLiteral("weights"), weights);
+    if (c.operators.removeOrphans)
+        ops.insert(QStringLiteral("remove_orphans"), true);
 
     QJsonArray k;
     for (double v : c.evaluation.k) k.append(v);
@@ -329,7 +332,8 @@ EvolutionConfig evolutionConfigFromJson(const QJsonObject& root, const QString& 
         refuseUnknown(
             r, o, op,
             {"constraint_probability", "weight_min_mv", "weight_max_mv", "excitatory_probability",
-             "delay_min_steps", "delay_max_steps", "max_neurons", "max_synapses", "weights"});
+             "delay_min_steps", "delay_max_steps", "max_neurons", "max_synapses", "weights",
+             "remove_orphans"});
         OperatorParams& x = c.operators;
         x.constraintProbability = r.number(o, op, QStringLiteral("constraint_probability"), 0.0,
                                            1.0, x.constraintProbability);
@@ -345,6 +349,7 @@ EvolutionConfig evolutionConfigFromJson(const QJsonObject& root, const QString& 
             r.integer(o, op, QStringLiteral("delay_max_steps"), 1, 1000, x.delayMaxSteps);
         x.maxNeurons = r.integer(o, op, QStringLiteral("max_neurons"), 4, 100000, x.maxNeurons);
         x.maxSynapses = r.integer(o, op, QStringLiteral("max_synapses"), 0, 1000000, x.maxSynapses);
+        x.removeOrphans = r.boolean(o, op, QStringLiteral("remove_orphans"), x.removeOrphans);
         if (o.contains(QStringLiteral("weights"))) {
             const QString wp = JsonReader::join(op, QStringLiteral("weights"));
             const QJsonObject w = r.object(o, op, QStringLiteral("weights"));

@@ -51,6 +51,10 @@ struct OperatorParams {
     /// functions, so that genome size is bounded by selection, not by maxNeurons
     /// (docs/evolution.md, "Genome size").
     std::array<double, kGenomeOperatorCount> weights{0.5, 9.0, 1.0, 2.0, 2.0, 1.0, 1.0, 1.0, 1.0};
+    /// A deletion (delete_neuron, delete_synapse) also removes the non-motor neurons it leaves
+    /// without any synapse (docs/evolution.md, "Genome size"). Off by default and written only
+    /// when on, so earlier files keep their hash.
+    bool removeOrphans = false;
 
     bool operator==(const OperatorParams& o) const;
 };

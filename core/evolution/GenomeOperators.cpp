@@ -100,11 +100,40 @@ bool GenomeOperators::addNeuron(Network& net, Rng& rng) const {
     return true;
 }
 
+namespace {
+/// With OperatorParams::removeOrphans: removes the non-motor neurons that were an end of a
+/// synapse in `before` and are an end of none in `net` (left unconnected by a deletion).
+void removeOrphans(Network& net, const std::vector<Synapse>& before) {
+    std::vector<int> ends;
+    for (const Synapse& s : before) {
+        if (net.findSynapse(s.id) != nullptr)
+            continue;
+        ends.push_back(s.pre);
+        if (s.post != 0)
+            ends.push_back(s.post);
+    }
+    for (const int id : ends) {
+        const Neuron* n = net.findNeuron(id);
+        if (n == nullptr || n->kind == NeuronKind::Motor)
+            continue;
+        const bool connected =
+            std::any_of(net.synapses().begin(), net.synapses().end(),
+                        [id](const Synapse& s) { return s.pre == id || s.post == id; });
+        if (!connected)
+            net.removeNeuron(id);
+    }
+}
+}  // namespace
+
 bool GenomeOperators::deleteNeuron(Network& net, Rng& rng) const {
     const auto ids = neuronIds(net, [](const Neuron& n) { return n.kind != NeuronKind::Motor; });
     if (ids.empty())
         return false;
-    return net.removeNeuron(pick(ids, rng));
+    const std::vector<Synapse> before = p_.removeOrphans ? net.synapses() : std::vector<Synapse>{};
+    const bool removed = net.removeNeuron(pick(ids, rng));
+    if (p_.removeOrphans)
+        removeOrphans(net, before);
+    return removed;
 }
 
 bool GenomeOperators::addSynapse(Network& net, Rng& rng) const {
@@ -134,7 +163,11 @@ bool GenomeOperators::deleteSynapse(Network& net, Rng& rng) const {
     if (net.synapses().empty())
         return false;
     const std::size_t i = static_cast<std::size_t>(rng.bounded(net.synapses().size()));
-    return net.removeSynapse(net.synapses()[i].id);
+    const std::vector<Synapse> before = p_.removeOrphans ? net.synapses() : std::vector<Synapse>{};
+    const bool removed = net.removeSynapse(net.synapses()[i].id);
+    if (p_.removeOrphans)
+        removeOrphans(net, before);
+    return removed;
 }
 
 bool GenomeOperators::addSensorTo(Network& net, Rng& rng) const {

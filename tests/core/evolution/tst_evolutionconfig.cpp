@@ -118,6 +118,7 @@ void TestEvolutionConfig::roundTripIsExact() {
     c.selectionPressure = 1.75;
     c.sizePenalty = 0.0125;
     c.redundancyPenalty = 0.03;
+    c.operators.removeOrphans = true;
     c.evaluation.robot = RobotKind::EPuck;
     const QByteArray bytes = evolutionConfigBytes(c);
     const EvolutionConfig back = parseEvolutionConfig(bytes, QStringLiteral("mem"));
@@ -204,6 +205,7 @@ void TestEvolutionConfig::hashIsStableAndSensitive() {
     // No parsimony pressure is the default and is not written either.
     QVERIFY(!evolutionConfigBytes(a).contains("size_penalty"));
     QVERIFY(!evolutionConfigBytes(a).contains("redundancy_penalty"));
+    QVERIFY(!evolutionConfigBytes(a).contains("remove_orphans"));
     EvolutionConfig sp;
     sp.sizePenalty = 0.01;
     QVERIFY(configHash(sp) != configHash(a));

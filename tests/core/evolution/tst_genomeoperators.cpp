@@ -20,6 +20,7 @@ private slots:
     void crossoverKeepsChildrenValid();
     void crossoverIsDeterministicForASeed();
     void weightPerturbationStaysInRange();
+    void deletionRemovesTheNeuronsItLeavesUnconnected();
 };
 
 namespace {
@@ -278,6 +279,69 @@ void TestGenomeOperators::weightPerturbationStaysInRange() {
     verifyGenome(net, ops.params());
     QVERIFY(net != before || net.synapses().empty());
     QCOMPARE(ops.perturbWeights(net, rng, 0.0, 50.0, 3.0), 0);
+}
+
+void TestGenomeOperators::deletionRemovesTheNeuronsItLeavesUnconnected() {
+    // sensory S -> interneuron I -> left forward motor, and an interneuron N that add_neuron
+    // made (no synapses). With remove_orphans a deletion also removes the non-motor neurons it
+    // leaves without a synapse, and only those: N stays, the motor neurons stay.
+    Network base = motorOnlyNetwork();
+    Neuron sensory;
+    sensory.kind = NeuronKind::Sensory;
+    const int s = base.addNeuron(sensory);
+    Neuron inter;
+    inter.kind = NeuronKind::Inter;
+    const int i = base.addNeuron(inter);
+    const int n = base.addNeuron(inter);
+    Synapse si;
+    si.pre = s;
+    si.post = i;
+    base.addSynapse(si);
+    Synapse im;
+    im.pre = i;
+    im.post = motorNeuronId(MotorRole::LeftForward);
+    base.addSynapse(im);
+
+    OperatorParams params;
+    params.removeOrphans = true;
+    const GenomeOperators pruning(params);
+    const GenomeOperators plain;
+    std::set<int> deletedNeuronCases, deletedSynapseCases;
+    for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+        Rng rng(seed), same(seed);
+        Network a = base, b = base;
+        QVERIFY(pruning.deleteNeuron(a, rng));
+        QVERIFY(plain.deleteNeuron(b, same));
+        // Which neuron went is the same draw with or without the option.
+        const bool tookI = b.findNeuron(i) == nullptr, tookS = b.findNeuron(s) == nullptr;
+        QVERIFY(a.findNeuron(n) != nullptr || b.findNeuron(n) == nullptr);
+        if (tookI) {  // S lost its only synapse
+            QVERIFY(a.findNeuron(s) == nullptr);
+            QVERIFY(b.findNeuron(s) != nullptr);
+        } else if (tookS) {  // I still drives the motor
+            QVERIFY(a.findNeuron(i) != nullptr);
+        }
+        deletedNeuronCases.insert(tookI ? i : tookS ? s : n);
+        QVERIFY(a.validate().empty());
+
+        Network c = base;
+        Rng r2(seed);
+        QVERIFY(pruning.deleteSynapse(c, r2));
+        if (c.findSynapse(2) == nullptr) {  // I -> motor gone: I keeps S -> I, nothing goes
+            QVERIFY(c.findNeuron(i) != nullptr && c.findNeuron(s) != nullptr);
+            deletedSynapseCases.insert(2);
+        } else {  // S -> I gone: S has nothing left, I still drives the motor
+            QVERIFY(c.findNeuron(s) == nullptr && c.findNeuron(i) != nullptr);
+            deletedSynapseCases.insert(1);
+        }
+        QVERIFY(c.findNeuron(n) != nullptr);
+        for (const MotorRole r : {MotorRole::LeftForward, MotorRole::LeftReverse,
+                                  MotorRole::RightForward, MotorRole::RightReverse})
+            QVERIFY(c.findNeuron(motorNeuronId(r)) != nullptr);
+    }
+    // The seeds reached every case.
+    QCOMPARE(deletedNeuronCases.size(), std::size_t(3));
+    QCOMPARE(deletedSynapseCases.size(), std::size_t(2));
 }
 
 QTEST_GUILESS_MAIN(TestGenomeOperators)
