@@ -69,8 +69,9 @@ private slots:
         s.maxSpeedUnits = 621;
         w.useRealRobot(s);
         QTRY_VERIFY_WITH_TIMEOUT(w.realRobot().isConnected(), kTimeoutMs);
-        QVERIFY2(labelText(w, "robotLabel").startsWith(QStringLiteral("Real e-puck: connected")),
-                 qPrintable(labelText(w, "robotLabel")));
+        QTRY_VERIFY2_WITH_TIMEOUT(
+            labelText(w, "robotLabel").startsWith(QStringLiteral("Real e-puck: connected")),
+            qPrintable(labelText(w, "robotLabel")), kTimeoutMs);
         QCOMPARE(w.realRobot().robot(), RobotKind::EPuck);
         QCOMPARE(w.arenaView().robotBody(), RobotKind::EPuck);
 
@@ -78,12 +79,20 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(w.realRobot().stepCount() >= 5, kTimeoutMs);
         w.setRunning(false);
         QTRY_VERIFY_WITH_TIMEOUT(!w.realRobot().isRunning(), kTimeoutMs);
-        QTest::qWait(200);  // the last snapshot reaches the panel
-
         // The panel shows the mapped frame of the last step: Khepera position 5 (right 90 deg)
         // reads the wall, position 0 (left 90 deg) nothing; the raw reading has the wall at the
         // e-puck's index 2 (its right sensor), which the Khepera's index 2 (left 10 deg) is not.
+        // The panel pulls at a capped rate, so the last snapshot reaches it a little later (a
+        // fixed 200 ms wait was once too short under load).
         const RobotStep& last = w.realRobot().loop().lastStep();
+        auto panelShowsLastStep = [&] {
+            for (int i = 0; i < kSensorCount; ++i) {
+                if (w.robotPanel().irText(i) != QString::number(last.model.ir[i], 'f', 0))
+                    return false;
+            }
+            return w.robotPanel().motorText() == QStringLiteral("Command: D,0,0 steps/s");
+        };
+        QTRY_VERIFY_WITH_TIMEOUT(panelShowsLastStep(), kTimeoutMs);
         for (int i = 0; i < kSensorCount; ++i)
             QCOMPARE(w.robotPanel().irText(i), QString::number(last.model.ir[i], 'f', 0));
         QVERIFY2(last.model.ir[5] > 500.0, qPrintable(w.robotPanel().irText(5)));
@@ -93,7 +102,8 @@ private slots:
 
         w.findChild<QAction*>(QStringLiteral("simulatedModeAction"))->trigger();
         QTRY_VERIFY_WITH_TIMEOUT(!w.isRealMode(), kTimeoutMs);
-        QCOMPARE(labelText(w, "robotLabel"), QStringLiteral("Simulated Khepera"));
+        QTRY_COMPARE_WITH_TIMEOUT(labelText(w, "robotLabel"), QStringLiteral("Simulated Khepera"),
+                                  kTimeoutMs);
         QCOMPARE(w.arenaView().robotBody(), RobotKind::Khepera);
     }
 
