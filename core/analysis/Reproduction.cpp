@@ -94,8 +94,13 @@ std::array<double, 20> paperCoefficients() {
 
 EvolutionConfig presetConfig(ReproductionPreset p) {
     EvolutionConfig c;
-    if (p == ReproductionPreset::Wall)  // rank: 23 low-contact followers of 30 over seeds 1-3,
-        c.selection = SelectionScaling::Rank;  // against 15 under the shift
+    if (p == ReproductionPreset::Wall) {
+        // Rank: 23 low-contact followers of 30 over seeds 1-3, against 15 under the shift.
+        c.selection = SelectionScaling::Rank;
+        // Parsimony on redundant neurons: median 8.5-10.5 non-motor neurons before pruning over
+        // seeds 1-5, against 16.5-20.5 without (docs/reproduction.md, "Fifth round").
+        c.redundancyPenalty = 0.1;
+    }
     if (p == ReproductionPreset::Phototaxis) {
         c.world = QStringLiteral("lamps");
         for (std::size_t i = 8; i < 16; ++i) c.evaluation.k[i] = kPhototaxisLightCoefficient;

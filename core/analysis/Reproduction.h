@@ -51,7 +51,8 @@ bool reproductionPresetFromString(const QString& name, ReproductionPreset& out);
 constexpr double kPhototaxisLightCoefficient = -0.01;
 
 /// The evolution configuration of a preset: the defaults (EvolutionConfig{}) with selection
-/// by rank (SelectionScaling::Rank, pressure 2) for Wall; the defaults with world "lamps" and
+/// by rank (SelectionScaling::Rank, pressure 2) and redundancyPenalty 0.1 for Wall; the
+/// defaults with world "lamps" and
 /// k8..k15 = kPhototaxisLightCoefficient for Phototaxis; the defaults with
 /// paperCoefficients() and no contact term for Paper. Phototaxis and Paper keep the paper's
 /// shift (docs/reproduction.md, "Third round").

@@ -164,12 +164,16 @@ void TestReproduction::phototaxisPresetRewardsBrightness() {
     // The wall preset ignores light.
     const EvolutionConfig w = presetConfig(ReproductionPreset::Wall);
     QCOMPARE(bright.scaledValue(w.evaluation.k), dark.scaledValue(w.evaluation.k));
-    // The wall preset is the defaults with selection by rank; the others keep the shift.
+    // The wall preset is the defaults with selection by rank and parsimony pressure on
+    // redundant neurons; the others keep the shift and no parsimony.
     EvolutionConfig expected;
     expected.selection = SelectionScaling::Rank;
+    expected.redundancyPenalty = 0.1;
     QCOMPARE(w, expected);
     QVERIFY(c.selection == SelectionScaling::Shift);
     QVERIFY(presetConfig(ReproductionPreset::Paper).selection == SelectionScaling::Shift);
+    QCOMPARE(c.redundancyPenalty, 0.0);
+    QCOMPARE(presetConfig(ReproductionPreset::Paper).redundancyPenalty, 0.0);
 }
 
 void TestReproduction::presetNames() {
