@@ -2,7 +2,7 @@
 """Writes examples/networks/figure2.json and figure6.json: the nervous systems of the paper's
 Figures 2 and 6 (French & Damper 2001), assembled from the text's description of them, with the
 paper's neuron numbers. The paper does not give weights, delays, neuron parameters or the sensor
-positions of every sensory neuron; the values chosen here are documented in examples/README.md.
+positions of every sensory neuron; the values chosen here, and why, are in the comments below.
 
 Run from the repository root: python3 scripts/make-example-networks.py
 """
@@ -59,10 +59,21 @@ LF, LR, RF, RR = (MOTORS[k] for k in ("left_forward", "left_reverse", "right_for
 #  2. 2 (IR, inverse mode, front) -> 3 -> left forward: drive forward while nothing is in front.
 #  3. 9 (IR, front) -> 4 -> right reverse: turn when something is in front.
 #  Redundant: 5, a light sensory neuron with no connections; 8, an interneuron without input.
+# The text gives sensor 5 for neuron 7 but only "in front" for neurons 2 and 9 (their positions
+# were in the figure). Both sit at position 4, the right diagonal (45 deg), and the reflex fires
+# from about 170 (gain 90 mV): with both at position 2 (left 10 deg, the earlier choice) the
+# reflex, a right turn, saw a corner only once the robot was in it and turned it into the wall
+# it follows on its right, so under KSim contacts it pressed into every corner (44 % of the steps
+# in contact). Seen at 45 deg the next wall stops the forward drive and starts the turn early
+# enough. Found by trying positions 1-4 for each of the two, side gains 60, 120, 200 mV, reflex
+# gains 30, 60, 120 mV and refractory periods 10 and 30 ms (288 settings, `arbib run`, seed 1),
+# then reflex gains 30-120 on seeds 1-5; this is the only position pair that follows the wall
+# off it (1.1-1.2 % of the steps in contact, seeds 1-5; docs/reproduction.md).
+FRONT_DIAGONAL_REFLEX = {"sensor_gain_mv": 90.0, "refractory_ms": 30.0}
 figure2 = network(
-    [sensory(2, "ir", 2, "inverse", "front, inverse"),
+    [sensory(2, "ir", 4, "inverse", "front right, inverse"),
      neuron(3, "inter", ""),
-     sensory(9, "ir", 2, "direct", "front", **FRONT_REFLEX),
+     sensory(9, "ir", 4, "direct", "front right", **FRONT_DIAGONAL_REFLEX),
      neuron(4, "inter", ""),
      sensory(7, "ir", 5, "direct", "right side", **SIDE_WALL),
      neuron(6, "inter", ""),

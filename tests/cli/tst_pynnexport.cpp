@@ -57,13 +57,13 @@ private slots:
     void initTestCase();
     void reproducesRun_data();
     void reproducesRun();
-    void randomNetworksAgreement();
+    void reportedNetworksAgreement();
 
 private:
     QString python_;
     QTemporaryDir dir_;
     QMap<QString, Replay> replays_;
-    QStringList randomNames_;
+    QStringList reportedNames_;
     /// Writes `network`'s run and export into the temporary directory; appends the script's
     /// arguments to `jobs`.
     bool prepare(const QString& name, const QString& network, QStringList& jobs);
@@ -110,13 +110,20 @@ void TestPynnExport::initTestCase() {
         const QString name = QLatin1String(figure);
         QVERIFY(prepare(name, kExamples + name + QStringLiteral(".json"), jobs));
     }
+    // Figure 2 as the example was until its front sensors moved to position 4: its one sensory
+    // neuron with a synapse onto it never has an input decide a spike in this run, so the
+    // replay is exact; in the current example one such input does (docs/interop.md), so that
+    // one is reported with the random networks.
+    QVERIFY(prepare(QStringLiteral("figure2-v1"),
+                    QStringLiteral(ARBIB_SOURCE_DIR "/tests/data/perf/figure2-v1.json"), jobs));
+    reportedNames_ << QStringLiteral("figure2");
     for (quint64 seed = 1; seed <= 3; ++seed) {
         const QString name = QStringLiteral("random%1").arg(seed);
         const QString network = dir_.filePath(name + QStringLiteral(".json"));
         Rng rng(seed);
         writeNetworkFile(network, randomExportableNetwork(rng));
         QVERIFY(prepare(name, network, jobs));
-        randomNames_ << name;
+        reportedNames_ << name;
     }
     // One process per script: in one process (runpy) pyNN.brian2 keeps the earlier networks'
     // objects, and each later script took 36 s instead of 4 s.
@@ -133,7 +140,7 @@ void TestPynnExport::initTestCase() {
 
 void TestPynnExport::reproducesRun_data() {
     QTest::addColumn<QString>("name");
-    for (const char* name : {"sensory", "figure2", "figure6"})
+    for (const char* name : {"sensory", "figure2-v1", "figure6"})
         QTest::newRow(name) << QString::fromLatin1(name);
 }
 
@@ -152,8 +159,8 @@ void TestPynnExport::reproducesRun() {
     QCOMPARE(r.got.size(), r.expected.size());
 }
 
-void TestPynnExport::randomNetworksAgreement() {
-    for (const QString& name : randomNames_) {
+void TestPynnExport::reportedNetworksAgreement() {
+    for (const QString& name : reportedNames_) {
         const Replay r = replays_.value(name);
         QVERIFY2(!r.got.isEmpty(), "the PyNN script wrote no spikes");
         qInfo("%s on PyNN's Brian2 back end: arbib run %lld spikes, PyNN %lld, %lld identical "

@@ -139,9 +139,10 @@ private slots:
         // "The golden traces", gives the commands), under the frictionless `slide` contacts of
         // that time, which must still reproduce them. figure6-v1.json is
         // examples/networks/figure6.json as it was then (the example now routes neuron 6
-        // straight to the motor, as the paper's text has it).
+        // straight to the motor, as the paper's text has it), figure2-v1.json likewise
+        // figure2.json (the example now has its front sensory neurons at position 4).
         QTest::newRow("figure2 arena michel")
-            << examplePath(QStringLiteral("figure2.json")) << QStringLiteral("arena") << false
+            << dataPath(QStringLiteral("figure2-v1.json")) << QStringLiteral("arena") << false
             << true
             << QByteArray("5211c39a478071c5966a7c86fd1fd16c1050278f97f9584faa680707f3100eae")
             << QByteArray("065573c54dbe12be6aec27135e1b69e710b9158671f91ec696b9f925c275a0d8")
@@ -199,7 +200,7 @@ private slots:
         // The same runs under the default KSim contacts and under friction (recorded when
         // the contact models were introduced).
         QTest::newRow("figure2 arena michel ksim")
-            << examplePath(QStringLiteral("figure2.json")) << QStringLiteral("arena") << false
+            << dataPath(QStringLiteral("figure2-v1.json")) << QStringLiteral("arena") << false
             << true
             << QByteArray("ee1025f82e4639cb70fb751135305a11c47a958748214a38f40d4ec07e5167e1")
             << QByteArray("af4ecdfaf8391adb3716e579458f711db401df281eae2623beb960daf97d6a77")
@@ -222,7 +223,7 @@ private slots:
             << QByteArray("2ea79356c5f3836099ac25754c3923e74797910feb450c78a6b4a6136ca26b84")
             << QStringLiteral("ksim");
         QTest::newRow("figure2 arena michel friction")
-            << examplePath(QStringLiteral("figure2.json")) << QStringLiteral("arena") << false
+            << dataPath(QStringLiteral("figure2-v1.json")) << QStringLiteral("arena") << false
             << true
             << QByteArray("8daf73f19659ba7cb133b41d2edf08e11356c5af2c428304301b7ce88316aaf8")
             << QByteArray("623e817230a21ee24a2496d6ebb11e282dc3f89845cff4808ee7767158df73c7")

@@ -45,6 +45,10 @@ private slots:
         // It goes round the arena, not along one wall: most of the border's cells are visited.
         QVERIFY2(r.measures.coverage >= 0.30, qPrintable(QString::number(r.measures.coverage)));
         QVERIFY(r.measures.alongWallM > 5.0);
+        // And off the wall, as a real Khepera must (KSim contacts, the default): in contact in
+        // at most 2 % of the steps (the earlier reconstruction: 44 %).
+        QVERIFY2(r.measures.collisionFraction <= 0.02,
+                 qPrintable(QString::number(r.measures.collisionFraction)));
     }
     void figure6FollowsTheWallThenHeadsForTheLamps_data() {
         QTest::addColumn<int>("seed");
