@@ -129,6 +129,36 @@ mutant lamarckian-writes-nothing core/evolution/EvolutionRun.cpp \
     'pop = std::move(learned);' 'learned.clear();' 'tst_learningevolution'
 what[lamarckian-writes-nothing]='Lamarckian evaluation discards the learned efficacies'
 
+mutant redundancy-penalty-ignored core/evolution/EvolutionRun.cpp \
+    'if (config_.redundancyPenalty != 0.0) {' 'if (false) {' \
+    'tst_evolutionrun:redundancyPenaltyRemovesRedundantNeurons'
+what[redundancy-penalty-ignored]='selection ignores redundancy_penalty (the wall preset loses its parsimony)'
+
+mutant size-penalty-ignored core/evolution/EvolutionRun.cpp \
+    'if (config_.sizePenalty != 0.0)' 'if (false)' \
+    'tst_evolutionrun:sizePenaltyShrinksTheGenomes'
+what[size-penalty-ignored]='selection ignores size_penalty'
+
+mutant stale-temporaries-kept core/util/AtomicFile.cpp \
+    'if (!suffix.match(entry).hasMatch())' 'if (true)' \
+    'tst_crashsafety:resumeRemovesTemporariesOfAKilledWrite'
+what[stale-temporaries-kept]='--resume leaves the temporaries of a killed atomic write behind'
+
+mutant stale-temporaries-greedy core/util/AtomicFile.cpp \
+    'if (!suffix.match(entry).hasMatch())' 'if (false)' \
+    'tst_crashsafety:resumeRemovesTemporariesOfAKilledWrite'
+what[stale-temporaries-greedy]='--resume also removes look-alikes of files the job does not write'
+
+mutant facilitation-uncapped core/evolution/GenomeOperators.cpp \
+    'hi = std::min(hi, std::max(facilitationMaxMv, 1e-3));' '(void)facilitationMaxMv;' \
+    'tst_learningevolution:operatorsKeepNetworksValid'
+what[facilitation-uncapped]='weight perturbation pushes a facilitation past facilitation_max_mv'
+
+mutant orphans-kept core/evolution/GenomeOperators.cpp \
+    'if (!connected)' 'if (false)' \
+    'tst_genomeoperators:deletionRemovesTheNeuronsItLeavesUnconnected'
+what[orphans-kept]='remove_orphans removes nothing'
+
 # --- machinery ---------------------------------------------------------------------------------
 say() { printf '%s\n' "$*" >&2; }
 

@@ -37,9 +37,10 @@ int removeStaleTemporaries(const QString& dir, const QStringList& names) {
     const QDir d(dir);
     static const QRegularExpression suffix(QStringLiteral("\\.[A-Za-z0-9]{6}$"));
     int removed = 0;
+    // The name filters already ask for TARGET plus a dot and six characters; the six must be
+    // letters or digits, as QSaveFile's are.
     for (const QString& entry : d.entryList(templates, QDir::Files | QDir::Hidden)) {
-        const QString target = entry.left(entry.size() - 7);
-        if (!suffix.match(entry).hasMatch() || !QDir::match(names, target))
+        if (!suffix.match(entry).hasMatch())
             continue;
         if (!QFile::remove(d.filePath(entry))) {
             throw InputError(d.filePath(entry),

@@ -277,6 +277,7 @@ private slots:
                                 QStringLiteral("run-01/best-gen-003.json.x9Y8z7")};
         const QStringList kept{QStringLiteral("notes.txt"), QStringLiteral("run-00/notes.txt"),
                                QStringLiteral("run-00/stats.csv.bak"),
+                               QStringLiteral("run-00/stats.csv.v1-old"),
                                QStringLiteral("run-01/other.json.Ab12Cd")};
         for (const QString& name : stale + kept) {
             QFile f(out + QLatin1Char('/') + name);
