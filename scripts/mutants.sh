@@ -155,7 +155,7 @@ mutant facilitation-uncapped core/evolution/GenomeOperators.cpp \
 what[facilitation-uncapped]='weight perturbation pushes a facilitation past facilitation_max_mv'
 
 mutant orphans-kept core/evolution/GenomeOperators.cpp \
-    'if (!connected)' 'if (false)' \
+    'if (!connected)' 'if (!connected && false)' \
     'tst_genomeoperators:deletionRemovesTheNeuronsItLeavesUnconnected'
 what[orphans-kept]='remove_orphans removes nothing'
 
