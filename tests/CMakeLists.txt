@@ -9,7 +9,11 @@ function(arbib_add_test name source)
   target_compile_definitions(${name} PRIVATE ARBIB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   set_target_properties(${name} PROPERTIES AUTOMOC ON)
   add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 600)
+  # Qt Test's watchdog would abort one test function after 300 s, before CTest's own limit: on a
+  # machine loaded by other builds tst_brian2check's plastic-network function once took longer.
+  # One limit, CTest's, applies to the whole test.
+  set_tests_properties(${name} PROPERTIES
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QTEST_FUNCTION_TIMEOUT=600000" TIMEOUT 600)
 endfunction()
 
 if(ARBIB_FUZZ)
