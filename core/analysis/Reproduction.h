@@ -19,10 +19,10 @@
 #include <functional>
 #include <vector>
 
-#include "network/Pruning.h"
 #include "evolution/EvolutionConfig.h"
 #include "evolution/EvolutionJob.h"
 #include "network/Network.h"
+#include "network/Pruning.h"
 #include "sim/Behaviour.h"
 #include "sim/Simulation.h"
 #include "world/World.h"

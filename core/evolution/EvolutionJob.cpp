@@ -84,7 +84,6 @@ void prepareJob(const EvolutionConfig& config, const EvolutionJobOptions& option
                                                      "job to resume"));
             }
             const EvolutionConfig stored = readEvolutionConfigFile(configPath);
-            removeStaleTemporaries(options.outDir, {QStringLiteral("config.json")});
             if (stored != config) {
                 throw InputError(
                     configPath,
@@ -94,6 +93,8 @@ void prepareJob(const EvolutionConfig& config, const EvolutionJobOptions& option
                                                 "options, or use --force to start again")
                         .arg(configHashString(stored), configHashString(config)));
             }
+            // Only the job's own kill leftovers, once the job is known to be this one.
+            removeStaleTemporaries(options.outDir, {QStringLiteral("config.json")});
         } else if (options.force) {
             clearJob(options.outDir);
         } else {

@@ -5,6 +5,6 @@ target_sources(arbib-core PRIVATE
   NetworkJson.cpp NetworkJson.h
   NeuronModel.h
   ObjectModelEvaluator.cpp ObjectModelEvaluator.h
-  Pruning.cpp Pruning.h
   Plasticity.h
+  Pruning.cpp Pruning.h
 )

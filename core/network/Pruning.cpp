@@ -32,10 +32,6 @@ void propagate(std::vector<char>& mark, const std::vector<std::vector<int>>& edg
 
 }  // namespace
 
-int nonMotorNeuronCount(const Network& net) {
-    return net.nonMotorNeuronCount();
-}
-
 PruningResult pruneNetwork(const Network& net) {
     const std::vector<Neuron>& neurons = net.neurons();
     const std::size_t n = neurons.size();

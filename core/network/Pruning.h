@@ -33,7 +33,4 @@ struct PruningResult {
 /// Prunes `net` as described above. Pure; thread-safe.
 PruningResult pruneNetwork(const Network& net);
 
-/// Number of neurons of `net` that are not motor neurons.
-int nonMotorNeuronCount(const Network& net);
-
 }  // namespace arbib

@@ -95,7 +95,7 @@ void TestPruning::figure2KeepsThePapersSevenNeurons() {
     QVERIFY(r.network.findSynapse(9) == nullptr);
     QVERIFY(r.network.findSynapse(8) != nullptr);  // 1 -> 7 lies on the loop 7 -> 6 -> 1 -> 7
     QVERIFY(r.network.validate().empty());
-    QCOMPARE(nonMotorNeuronCount(r.network), 7);
+    QCOMPARE(r.network.nonMotorNeuronCount(), 7);
     QCOMPARE(r.network.nextNeuronId(), net.nextNeuronId());
 }
 
